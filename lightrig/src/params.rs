@@ -1,0 +1,576 @@
+//! Plain parameter structs for lights, blockers and the rest of a scene:
+//! the contract between the `.rig` reader ([`crate::rig`]), the light model
+//! ([`crate::light`]) and the renderer. Every field is already validated
+//! and has its default filled in; units are in each field's doc.
+//!
+//! Angles are radians here (files say degrees and are converted once, where
+//! they are read). Distances are world units unless a field says otherwise.
+
+use glam::{Mat4, Vec2, Vec3};
+use std::path::PathBuf;
+
+pub use falloff::EdgeCurve;
+
+/// Where a light (or a shadow camera, or a texture frame) sits and looks.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Placement {
+    /// Apex at `from`, looking toward `to`; `up` sets the roll (made
+    /// orthogonal to the axis, Gram-Schmidt). World units.
+    LookAt {
+        /// The apex, world space.
+        from: Vec3,
+        /// The aim point, world space; must differ from `from`.
+        to: Vec3,
+        /// The roll reference; must not be parallel to `to - from`.
+        up: Vec3,
+    },
+    /// A full affine `world_from_light` transform (column-major glam
+    /// matrix, last row 0 0 0 1). Rotation, scale, shear and translation are
+    /// allowed; it must be invertible. Light space measures the shape,
+    /// cuton/cutoff and falloff, as Fig. 24 does.
+    Matrix(Mat4),
+}
+
+impl Default for Placement {
+    /// At the world origin, looking down −Y (straight down), up = −Z.
+    fn default() -> Self {
+        Placement::LookAt {
+            from: Vec3::new(0.0, 0.0, 0.0),
+            to: Vec3::new(0.0, -1.0, 0.0),
+            up: Vec3::new(0.0, 0.0, -1.0),
+        }
+    }
+}
+
+/// Widths of the soft edge zone on each side of a superellipse, named from
+/// the light's (or card's) point of view: `left` is +x, `right` is −x, `top`
+/// is +y, `bottom` is −y. Same units as the radii they extend. All >= 0.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SideEdges {
+    /// Edge on the +x side.
+    pub left: f32,
+    /// Edge on the −x side.
+    pub right: f32,
+    /// Edge on the +y side.
+    pub top: f32,
+    /// Edge on the −y side.
+    pub bottom: f32,
+}
+
+impl SideEdges {
+    /// The same `width_edge` on left and right and `height_edge` on top and
+    /// bottom.
+    #[must_use]
+    pub fn symmetric(width_edge: f32, height_edge: f32) -> Self {
+        Self {
+            left: width_edge,
+            right: width_edge,
+            top: height_edge,
+            bottom: height_edge,
+        }
+    }
+}
+
+/// The light's cross-section (section 2.2): a superellipse on the plane
+/// z = 1 of light space, swept into a pyramid (or a truncated pyramid from a
+/// lamp face, down to parallel sides).
+///
+/// At depth z > 0 the inner curve has half-widths `lamp_width + z * width`
+/// and `lamp_height + z * height`; the outer curve adds, per side,
+/// `lamp_edge.<side> + z * edges.<side>`. With a zero lamp face this is the
+/// plain pyramid tested at (x/z − shear.x, y/z − shear.y); with
+/// `width = height = 0` and zero slope edges the sides are parallel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShapeParams {
+    /// Inner half-width at unit distance: the tangent of the half-angle.
+    /// >= 0. Default 0.5 (about 26.6 degrees).
+    pub width: f32,
+    /// Inner half-height at unit distance, >= 0. Default 0.5.
+    pub height: f32,
+    /// Edge zones added to the inner curve at unit distance (slopes), per
+    /// side. Default 0.1 on every side.
+    pub edges: SideEdges,
+    /// Roundness d in [0, 1]: 1 an ellipse, 0 a rectangle. Default 1.
+    pub roundness: f32,
+    /// The curve of the soft edge. Default smoothstep.
+    pub edge_curve: EdgeCurve,
+    /// Shear of the centre line on the z = 1 plane (dimensionless offsets;
+    /// the centre at depth z is `z * shear`). Default (0, 0).
+    pub shear: Vec2,
+    /// Half-width of the lamp face at z = 0 (truncation), light-space
+    /// units, >= 0. Default 0 (a point apex).
+    pub lamp_width: f32,
+    /// Half-height of the lamp face at z = 0, >= 0. Default 0.
+    pub lamp_height: f32,
+    /// Edge zones of the lamp face itself (light-space units, >= 0), per
+    /// side; they let a parallel-sided light have soft sides. Default 0.
+    pub lamp_edges: SideEdges,
+}
+
+impl Default for ShapeParams {
+    fn default() -> Self {
+        Self {
+            width: 0.5,
+            height: 0.5,
+            edges: SideEdges::symmetric(0.1, 0.1),
+            roundness: 1.0,
+            edge_curve: EdgeCurve::Smoothstep,
+            shear: Vec2::ZERO,
+            lamp_width: 0.0,
+            lamp_height: 0.0,
+            lamp_edges: SideEdges::default(),
+        }
+    }
+}
+
+/// Near and far truncation along the light's axis (section 2.2, Fig. 24):
+/// `smoothstep(cuton − cuton_edge, cuton, z) · (1 − smoothstep(cutoff,
+/// cutoff + cutoff_edge, z))`, z in light-space units along +Z.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CutParams {
+    /// Cuton distance; `None` = no cuton. Default `None`.
+    pub cuton: Option<f32>,
+    /// Width of the cuton's soft zone (before `cuton`), >= 0. Default 0.
+    pub cuton_edge: f32,
+    /// Cutoff distance; `None` = no cutoff. Default `None`.
+    pub cutoff: Option<f32>,
+    /// Width of the cutoff's soft zone (after `cutoff`), >= 0. Default 0.
+    pub cutoff_edge: f32,
+    /// The curve of both soft zones. Default smoothstep.
+    pub edge_curve: EdgeCurve,
+}
+
+impl Default for CutParams {
+    fn default() -> Self {
+        Self {
+            cuton: None,
+            cuton_edge: 0.0,
+            cutoff: None,
+            cutoff_edge: 0.0,
+            edge_curve: EdgeCurve::Smoothstep,
+        }
+    }
+}
+
+/// The direction of the light's rays (section 2.6).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Rays {
+    /// Rays emanate from the apex. The default.
+    #[default]
+    Radial,
+    /// Rays parallel to the light's centre line (+Z of light space).
+    Parallel,
+    /// Rays parallel to this world-space direction (the direction the light
+    /// travels; need not be unit; non-zero): the paper's imagined cheat.
+    ParallelTo(Vec3),
+}
+
+/// Everything that defines one light of the model (section 2), without its
+/// name and references (see [`LightDesc`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LightParams {
+    /// Placement of light space. Default: see [`Placement::default`].
+    pub placement: Placement,
+    /// The shape; `None` means "no shape": the light fills all of space.
+    /// Default `Some(ShapeParams::default())`.
+    pub shape: Option<ShapeParams>,
+    /// Cuton and cutoff. Default: neither.
+    pub cut: CutParams,
+    /// Beam distribution exponent n >= 0 (`cos^n` of the normalized angle).
+    /// 0 (the default) means no beam dropoff.
+    pub beam_distribution: f32,
+    /// Distance-falloff exponent alpha >= 0. 0 (the default) means none.
+    pub falloff: f32,
+    /// Canonical distance L > 0, light-space units. Default 1.
+    pub falloff_distance: f32,
+    /// Maximum intensity M > 0 (absolute, same units as `intensity`), the
+    /// value of the smooth clamp at distance 0 (appendix B). `None` (the
+    /// default) means 2 × `intensity`.
+    pub max_intensity: Option<f32>,
+    /// Nominal intensity K >= 0: the intensity at distance L when there is
+    /// falloff, everywhere when there is none. Default 1.
+    pub intensity: f32,
+    /// When set, the light is scaled so that this world point receives
+    /// exactly `intensity` (after shape, cuton/cutoff, beam and falloff).
+    pub intensity_at: Option<Vec3>,
+    /// Linear RGB color, each channel >= 0. Default (1, 1, 1).
+    pub color: Vec3,
+    /// The fourth, "ultraviolet" channel (section 2.7), >= 0. Default 0.
+    pub ultraviolet: f32,
+    /// An integer light id that surfaces may react to. Default 0.
+    pub id: i64,
+    /// Scale of the ambient effect, >= 0. Default 0.
+    pub ambient: f32,
+    /// Scale of the diffuse effect, >= 0. Default 1.
+    pub diffuse: f32,
+    /// Scale of the specular effect, >= 0. Default 1.
+    pub specular: f32,
+    /// Ray direction. Default radial.
+    pub rays: Rays,
+}
+
+impl Default for LightParams {
+    fn default() -> Self {
+        Self {
+            placement: Placement::default(),
+            shape: Some(ShapeParams::default()),
+            cut: CutParams::default(),
+            beam_distribution: 0.0,
+            falloff: 0.0,
+            falloff_distance: 1.0,
+            max_intensity: None,
+            intensity: 1.0,
+            intensity_at: None,
+            color: Vec3::ONE,
+            ultraviolet: 0.0,
+            id: 0,
+            ambient: 0.0,
+            diffuse: 1.0,
+            specular: 1.0,
+            rays: Rays::Radial,
+        }
+    }
+}
+
+/// Where a blocker casts its shadow from (section 2.3, "the direction that
+/// the blocker casts its shadows can be adjusted").
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum BlockerSource {
+    /// From the light: its apex for radial rays, along its rays for
+    /// parallel rays. The default.
+    #[default]
+    Light,
+    /// From this world point, whatever the light.
+    Point(Vec3),
+    /// Along this world direction (the direction light travels; non-zero).
+    Direction(Vec3),
+}
+
+/// A blocker: a soft 2D superellipse card placed anywhere in space
+/// (section 2.3, "fake shadows"). A point is blocked when the segment from
+/// it to the blocker's source crosses the card's plane inside the card.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BlockerParams {
+    /// The card's centre, world space.
+    pub center: Vec3,
+    /// The card's normal (non-zero; its sign does not matter).
+    pub normal: Vec3,
+    /// Roll reference for the card's +y (must not be parallel to the
+    /// normal). Default (0, 1, 0).
+    pub up: Vec3,
+    /// Inner (fully opaque) half-width along the card's x, world units, >= 0.
+    pub width: f32,
+    /// Inner half-height along the card's y, world units, >= 0.
+    pub height: f32,
+    /// Soft edges outside the inner curve, world units, per side (left = +x
+    /// of the card frame, x = y × normal). Default 0.
+    pub edges: SideEdges,
+    /// Roundness d in [0, 1]. Default 0 (a rectangle, like a card).
+    pub roundness: f32,
+    /// Curve of the soft edge. Default smoothstep.
+    pub edge_curve: EdgeCurve,
+    /// How much light the card stops, in [0, 1]: 1 opaque, below 1
+    /// translucent. Default 1.
+    pub density: f32,
+    /// The color the blocked region goes to (linear RGB, >= 0); black by
+    /// default. The factor is `1 − density · clip · (1 − color)`.
+    pub color: Vec3,
+    /// Where the shadow is cast from. Default: the light.
+    pub source: BlockerSource,
+}
+
+impl Default for BlockerParams {
+    fn default() -> Self {
+        Self {
+            center: Vec3::ZERO,
+            normal: Vec3::Y,
+            up: Vec3::Z,
+            width: 1.0,
+            height: 1.0,
+            edges: SideEdges::default(),
+            roundness: 0.0,
+            edge_curve: EdgeCurve::Smoothstep,
+            density: 1.0,
+            color: Vec3::ZERO,
+            source: BlockerSource::Light,
+        }
+    }
+}
+
+/// A named `[[blocker]]` table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BlockerDesc {
+    /// Unique among blockers.
+    pub name: String,
+    /// Its parameters.
+    pub params: BlockerParams,
+}
+
+/// A named `[[light]]` table: parameters plus references and selection.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LightDesc {
+    /// Unique among lights; not a reserved EXR layer name.
+    pub name: String,
+    /// `enabled = false` mutes the light. Default true.
+    pub enabled: bool,
+    /// The light itself.
+    pub params: LightParams,
+    /// Names of `[[blocker]]` tables, in order. All exist.
+    pub blockers: Vec<String>,
+    /// Object-name globs the light lights. Default `["*"]`.
+    pub include: Vec<String>,
+    /// Object-name globs the light does not light. Default empty.
+    pub exclude: Vec<String>,
+}
+
+/// Orthographic or perspective camera projection.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum CameraProjection {
+    /// Vertical field of view, radians, in (0, pi). Default 40 degrees.
+    Perspective {
+        /// Vertical field of view in radians.
+        fov_y: f32,
+    },
+    /// Orthographic: the full height of the view in world units (> 0).
+    Orthographic {
+        /// Height of the view, world units.
+        height: f32,
+    },
+}
+
+/// The `[camera]` table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CameraDesc {
+    /// Eye position, world space. Default (0, 1.7, 6).
+    pub from: Vec3,
+    /// Aim point, world space. Default (0, 1, 0).
+    pub to: Vec3,
+    /// Up reference. Default (0, 1, 0).
+    pub up: Vec3,
+    /// Projection. Default perspective, 40 degrees vertical.
+    pub projection: CameraProjection,
+}
+
+impl Default for CameraDesc {
+    fn default() -> Self {
+        Self {
+            from: Vec3::new(0.0, 1.7, 6.0),
+            to: Vec3::new(0.0, 1.0, 0.0),
+            up: Vec3::Y,
+            projection: CameraProjection::Perspective {
+                fov_y: 40f32.to_radians(),
+            },
+        }
+    }
+}
+
+/// Pixel reconstruction filter.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum PixelFilter {
+    /// Box filter over the pixel (the default).
+    #[default]
+    Box,
+    /// Separable triangle (tent) filter of the given radius in pixels.
+    Triangle {
+        /// Radius in pixels, > 0.
+        radius: f32,
+    },
+    /// Separable Gaussian with the given radius in pixels (alpha = 2).
+    Gaussian {
+        /// Radius in pixels, > 0.
+        radius: f32,
+    },
+}
+
+/// The `[render]` table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RenderSettings {
+    /// Image width in pixels, 1..=16384. Default 640.
+    pub width: u32,
+    /// Image height in pixels, 1..=16384. Default 360.
+    pub height: u32,
+    /// Samples per pixel, 1..=4096. Default 4.
+    pub spp: u32,
+    /// Pixel filter. Default box.
+    pub filter: PixelFilter,
+    /// Background color (linear RGB). Default black.
+    pub background: Vec3,
+}
+
+impl Default for RenderSettings {
+    fn default() -> Self {
+        Self {
+            width: 640,
+            height: 360,
+            spp: 4,
+            filter: PixelFilter::Box,
+            background: Vec3::ZERO,
+        }
+    }
+}
+
+/// A built-in primitive, tessellated to triangles by the renderer. All in
+/// the object's own space before its transform; Y is up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Primitive {
+    /// A square in the XZ plane centred at the origin, facing +Y, `size` on
+    /// a side.
+    Plane {
+        /// Side length, > 0. Default 1.
+        size: f32,
+    },
+    /// An axis-aligned box centred at the origin with these full extents.
+    Box {
+        /// Full size along X, Y and Z, each > 0. Default (1, 1, 1).
+        size: Vec3,
+    },
+    /// A sphere at the origin.
+    Sphere {
+        /// Radius, > 0. Default 0.5.
+        radius: f32,
+    },
+    /// A capped cylinder standing on the origin along +Y.
+    Cylinder {
+        /// Radius, > 0. Default 0.5.
+        radius: f32,
+        /// Height, > 0. Default 1.
+        height: f32,
+    },
+    /// A capped cone standing on the origin, apex up along +Y.
+    Cone {
+        /// Base radius, > 0. Default 0.5.
+        radius: f32,
+        /// Height, > 0. Default 1.
+        height: f32,
+    },
+    /// A disk in the XZ plane facing +Y.
+    Disk {
+        /// Radius, > 0. Default 0.5.
+        radius: f32,
+    },
+    /// A torus around the Y axis.
+    Torus {
+        /// Distance from the centre to the tube's centre, > 0. Default 0.5.
+        major_radius: f32,
+        /// Radius of the tube, > 0. Default 0.15.
+        minor_radius: f32,
+    },
+}
+
+/// What an object is made of.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Geometry {
+    /// A built-in primitive.
+    Primitive(Primitive),
+    /// A Wavefront OBJ, glTF or GLB file (absolute, or resolved against the
+    /// `.rig` file's folder by the reader).
+    Mesh(PathBuf),
+}
+
+/// An object's transform: scale, then rotate X, Y, Z (degrees in files,
+/// radians here), then translate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObjectTransform {
+    /// Translation, world units. Default 0.
+    pub translate: Vec3,
+    /// Rotation about X, then Y, then Z, radians. Default 0.
+    pub rotate: Vec3,
+    /// Scale per axis (non-zero). Default (1, 1, 1).
+    pub scale: Vec3,
+}
+
+impl Default for ObjectTransform {
+    fn default() -> Self {
+        Self {
+            translate: Vec3::ZERO,
+            rotate: Vec3::ZERO,
+            scale: Vec3::ONE,
+        }
+    }
+}
+
+impl ObjectTransform {
+    /// `world_from_object`: translate · rotZ · rotY · rotX · scale.
+    #[must_use]
+    pub fn matrix(&self) -> Mat4 {
+        Mat4::from_translation(self.translate)
+            * Mat4::from_rotation_z(self.rotate.z)
+            * Mat4::from_rotation_y(self.rotate.y)
+            * Mat4::from_rotation_x(self.rotate.x)
+            * Mat4::from_scale(self.scale)
+    }
+}
+
+/// An `[[object]]` table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ObjectDesc {
+    /// Unique among objects; what light selection globs match.
+    pub name: String,
+    /// Its geometry.
+    pub geometry: Geometry,
+    /// Its transform.
+    pub transform: ObjectTransform,
+    /// Name of a `[[material]]` table (exists), or `None` for the default
+    /// material (or, for meshes, the file's own colors).
+    pub material: Option<String>,
+    /// Whether it appears in shadows. Default true.
+    pub casts_shadows: bool,
+    /// Light-name globs this object ignores. Default empty.
+    pub ignore_lights: Vec<String>,
+}
+
+/// A `[[material]]` table: RenderMan's plastic, plus fluorescence.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MaterialDesc {
+    /// Unique among materials.
+    pub name: String,
+    /// Surface color (linear RGB, >= 0). Default (0.8, 0.8, 0.8).
+    pub color: Vec3,
+    /// Ambient coefficient, >= 0. Default 1.
+    pub ka: f32,
+    /// Diffuse coefficient, >= 0. Default 1.
+    pub kd: f32,
+    /// Specular coefficient, >= 0. Default 0.
+    pub ks: f32,
+    /// Specular roughness, in (0, 1]. Default 0.1.
+    pub roughness: f32,
+    /// Specular color (linear RGB). Default (1, 1, 1).
+    pub specular_color: Vec3,
+    /// The color emitted per unit of incident ultraviolet (a fluorescent
+    /// surface, section 2.7). Default black (not fluorescent).
+    pub fluorescence: Vec3,
+}
+
+impl Default for MaterialDesc {
+    fn default() -> Self {
+        Self {
+            name: String::new(),
+            color: Vec3::splat(0.8),
+            ka: 1.0,
+            kd: 1.0,
+            ks: 0.0,
+            roughness: 0.1,
+            specular_color: Vec3::ONE,
+            fluorescence: Vec3::ZERO,
+        }
+    }
+}
+
+/// A whole validated `.rig` document (after includes are merged).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Document {
+    /// The file it was read from (`None` for a string).
+    pub path: Option<PathBuf>,
+    /// `[render]`.
+    pub render: RenderSettings,
+    /// `[camera]`.
+    pub camera: CameraDesc,
+    /// `[[light]]` tables, in file order.
+    pub lights: Vec<LightDesc>,
+    /// `[[blocker]]` tables.
+    pub blockers: Vec<BlockerDesc>,
+    /// `[[object]]` tables.
+    pub objects: Vec<ObjectDesc>,
+    /// `[[material]]` tables.
+    pub materials: Vec<MaterialDesc>,
+}

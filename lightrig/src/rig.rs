@@ -1,0 +1,1 @@
+//! The `.rig` file format (being written).

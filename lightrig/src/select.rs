@@ -1,0 +1,1 @@
+//! Per-object light selection (section 2.1).

@@ -1,1 +1,39 @@
-fn main() {}
+//! The `lightrig` command: render and probe `.rig` scenes.
+
+mod probe;
+mod render_cmd;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// lightrig — cinematographic lights after Barzel, "Lighting Controls for
+/// Computer Cinematography" (Pixar, 1997).
+#[derive(Parser, Debug)]
+#[command(name = "lightrig", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Render a .rig scene to a multi-layer EXR (and optionally a PNG).
+    Render(render_cmd::RenderArgs),
+    /// A light meter: what each light delivers at points in space.
+    Probe(probe::ProbeArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Render(args) => render_cmd::run(args),
+        Command::Probe(args) => probe::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(report) => {
+            eprintln!("{report:?}");
+            ExitCode::FAILURE
+        }
+    }
+}

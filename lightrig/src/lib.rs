@@ -7,5 +7,5 @@ pub mod params;
 pub mod rig;
 pub mod select;
 
-pub use light::{Illumination, Light, LightError};
+pub use light::{Factors, Illumination, Light, LightError, Probe};
 pub use params::*;

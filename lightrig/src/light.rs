@@ -1,29 +1,92 @@
-//! The light model: a compiled light evaluated at world points (Fig. 24).
-//! (Skeleton: the API is fixed, the body is being written.)
+//! The light model: a light compiled into the stages it uses and evaluated
+//! at world points, in the order of Fig. 24 of the paper.
+//!
+//! ```text
+//! P1 = transform P to light's coords
+//! atten = 1
+//! atten *= cuton/cutoff(z)         // section 2.2
+//! atten *= clipSuperellipse(P1)    // section 2.2, appendix A
+//! color *= each blocker            // section 2.3
+//! (cookies, slides, noise, shadows: later stages, same list)
+//! atten *= Falloff(distance)       // section 2.5, appendix B
+//! atten *= BeamDistribution(P1)    // section 2.5
+//! output color = intensity * color * atten, direction radial or parallel
+//! ```
+//!
+//! A light that does not use a feature has no stage for it (the paper's
+//! section 3: specialized shaders), and evaluation returns as soon as the
+//! attenuation reaches zero.
 
-use crate::params::{BlockerDesc, LightDesc};
-use glam::Vec3;
+use crate::params::{
+    BlockerDesc, BlockerParams, BlockerSource, LightDesc, LightParams, Placement, Rays,
+    ShapeParams, SideEdges,
+};
+use falloff::{CutOnOff, DistanceFalloff, EdgeCurve};
+use glam::{Vec2, Vec3};
+use projector::Frame;
+use std::f32::consts::FRAC_PI_2;
+use superellipse::{Edges, Superellipse};
 
 /// What a light delivers at a point: Fig. 24's "color and direction of the
 /// incident ray", plus the extra channels of section 2.7.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Illumination {
-    /// Linear RGB arriving at the point: intensity · color · attenuation.
+    /// Linear RGB arriving at the point: intensity · color · attenuation
+    /// (and colored factors: blockers, later slides and shadows).
     pub color: Vec3,
-    /// The ultraviolet channel arriving (intensity · ultraviolet ·
-    /// attenuation).
+    /// The ultraviolet channel arriving: intensity · ultraviolet ·
+    /// attenuation (colored factors are averaged into it).
     pub ultraviolet: f32,
     /// Unit vector from the point toward where the light comes from
     /// (toward the apex for radial rays, against the ray direction for
-    /// parallel rays). RenderMan's `-L`, normalized.
+    /// parallel rays): RenderMan's `-L`, normalized.
     pub to_light: Vec3,
-    /// Distance to the light along `to_light` (world units) for radial
-    /// rays, `f32::INFINITY` for parallel rays: how far a shadow ray goes.
+    /// World distance to the apex along `to_light` for radial rays,
+    /// `f32::INFINITY` for parallel rays: how far a shadow ray goes.
     pub distance: f32,
 }
 
+/// Every factor of Fig. 24 at one point, each computed on its own (no early
+/// exit), for `lightrig probe`. A factor whose stage the light does not use
+/// is exactly 1.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Factors {
+    /// Cuton factor in [0, 1].
+    pub cuton: f32,
+    /// Cutoff factor in [0, 1].
+    pub cutoff: f32,
+    /// Shape (superellipse clip) factor in [0, 1].
+    pub shape: f32,
+    /// Product of all blockers' RGB factors, each channel in [0, 1]
+    /// (when blocker colors are <= 1).
+    pub blockers: Vec3,
+    /// Distance falloff relative to the nominal intensity, I(d)/K, in
+    /// [0, max(M/K, 1)].
+    pub falloff: f32,
+    /// Beam distribution in [0, 1].
+    pub beam: f32,
+}
+
+/// The probe's answer for one light at one point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Probe {
+    /// What arrives: equal to [`Light::illuminate`]'s color (zero when
+    /// nothing arrives).
+    pub color: Vec3,
+    /// Ultraviolet arriving.
+    pub ultraviolet: f32,
+    /// Unit direction toward the light (zero at the apex itself).
+    pub to_light: Vec3,
+    /// World distance to the apex (infinite for parallel rays).
+    pub distance: f32,
+    /// The point in light space (apex at the origin, looking down +Z).
+    pub light_space: Vec3,
+    /// Each factor.
+    pub factors: Factors,
+}
+
 /// Why a light could not be compiled.
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum LightError {
     /// The placement is degenerate (from == to, up parallel to the axis,
@@ -43,7 +106,8 @@ pub enum LightError {
         /// The missing blocker.
         blocker: String,
     },
-    /// Anything else that makes the light unusable.
+    /// Anything else that makes the light unusable (a parameter out of
+    /// range, an `intensity_at` point that receives no light).
     #[error("light `{light}`: {what}")]
     Invalid {
         /// The light's name.
@@ -53,63 +117,556 @@ pub enum LightError {
     },
 }
 
+/// The light's section swept into a (possibly truncated) pyramid.
+#[derive(Clone, Debug)]
+struct Shape {
+    /// The section on the plane z = 1 (used when there is no lamp face).
+    unit: Superellipse,
+    /// Lamp face half-sizes (z = 0), light-space units.
+    lamp: Vec2,
+    lamp_edges: SideEdges,
+    slope: Vec2,
+    edges: SideEdges,
+    shear: Vec2,
+    roundness: f32,
+    curve: EdgeCurve,
+    truncated: bool,
+}
+
+impl Shape {
+    fn new(s: &ShapeParams) -> Result<Self, String> {
+        let unit = Superellipse::new(s.width, s.height, edges(s.edges), s.roundness, s.edge_curve)
+            .or_else(|e| {
+                // A truncated light may have a zero slope (parallel sides);
+                // the unit section is then unused.
+                if s.lamp_width > 0.0 || s.lamp_height > 0.0 {
+                    Superellipse::new(1.0, 1.0, Edges::uniform(0.0), s.roundness, s.edge_curve)
+                } else {
+                    Err(e)
+                }
+            })
+            .map_err(|e| e.to_string())?;
+        let truncated =
+            s.lamp_width > 0.0 || s.lamp_height > 0.0 || s.lamp_edges != SideEdges::default();
+        if truncated {
+            let outer = |lamp: f32, edge_a: f32, edge_b: f32, slope: f32, e_a: f32, e_b: f32| {
+                lamp + edge_a.min(edge_b) > 0.0 || slope + e_a.min(e_b) > 0.0
+            };
+            let ok_x = outer(
+                s.lamp_width,
+                s.lamp_edges.left,
+                s.lamp_edges.right,
+                s.width,
+                s.edges.left,
+                s.edges.right,
+            );
+            let ok_y = outer(
+                s.lamp_height,
+                s.lamp_edges.top,
+                s.lamp_edges.bottom,
+                s.height,
+                s.edges.top,
+                s.edges.bottom,
+            );
+            if !(ok_x && ok_y) {
+                return Err("the light's outer shape has zero size".into());
+            }
+        }
+        Ok(Self {
+            unit,
+            lamp: Vec2::new(s.lamp_width, s.lamp_height),
+            lamp_edges: s.lamp_edges,
+            slope: Vec2::new(s.width, s.height),
+            edges: s.edges,
+            shear: s.shear,
+            roundness: s.roundness,
+            curve: s.edge_curve,
+            truncated,
+        })
+    }
+
+    /// Inner and outer radii at depth `z` in the quadrant of `offset`.
+    #[inline]
+    fn radii_at(&self, z: f32, offset: Vec2) -> (Vec2, Vec2) {
+        let inner = self.lamp + z * self.slope;
+        let (lamp_x, slope_x) = if offset.x >= 0.0 {
+            (self.lamp_edges.left, self.edges.left)
+        } else {
+            (self.lamp_edges.right, self.edges.right)
+        };
+        let (lamp_y, slope_y) = if offset.y >= 0.0 {
+            (self.lamp_edges.top, self.edges.top)
+        } else {
+            (self.lamp_edges.bottom, self.edges.bottom)
+        };
+        let outer = inner + Vec2::new(lamp_x + z * slope_x, lamp_y + z * slope_y);
+        (inner, outer)
+    }
+
+    /// The clip factor at light-space point `l`: 0 at or behind the apex.
+    #[inline]
+    fn clip(&self, l: Vec3) -> f32 {
+        if l.z <= 0.0 {
+            return 0.0;
+        }
+        if self.truncated {
+            let offset = Vec2::new(l.x, l.y) - l.z * self.shear;
+            let (inner, outer) = self.radii_at(l.z, offset);
+            superellipse::soft_clip(offset.abs(), inner, outer, self.roundness, self.curve)
+        } else {
+            self.unit.clip(Vec2::new(l.x, l.y) / l.z - self.shear)
+        }
+    }
+
+    /// `(rho, r)` at light-space point `l` (z > 0): rho the distance from
+    /// the sheared centre on the plane z = 1 and r the ray parameter of the
+    /// outer curve, so that `rho · r` is the centre-to-edge distance in the
+    /// same direction and `1 / r` the point's fraction of it.
+    #[inline]
+    fn edge_ratio(&self, l: Vec3) -> (f32, f32) {
+        if self.truncated {
+            let offset = Vec2::new(l.x, l.y) - l.z * self.shear;
+            let (_, outer) = self.radii_at(l.z, offset);
+            let a = offset.abs();
+            let r = superellipse::ray_param(a.x, a.y, outer.x, outer.y, self.roundness);
+            (offset.length() / l.z, r)
+        } else {
+            let w = Vec2::new(l.x, l.y) / l.z - self.shear;
+            (w.length(), self.unit.outer_ray_param(w))
+        }
+    }
+}
+
+fn edges(e: SideEdges) -> Edges {
+    Edges {
+        left: e.left,
+        right: e.right,
+        top: e.top,
+        bottom: e.bottom,
+    }
+}
+
+/// Where light is cast from, for blockers and directions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Source {
+    /// From this world point.
+    Point(Vec3),
+    /// Along this unit world direction (the direction light travels).
+    Direction(Vec3),
+}
+
+/// A compiled blocker card.
+#[derive(Clone, Debug)]
+struct Blocker {
+    center: Vec3,
+    normal: Vec3,
+    card: Frame,
+    shape: Superellipse,
+    density: f32,
+    /// `1 − color`, so the factor is `1 − density · clip · one_minus_color`.
+    one_minus_color: Vec3,
+    source: Source,
+}
+
+impl Blocker {
+    fn new(p: &BlockerParams, light_source: Source) -> Result<Self, String> {
+        let normal = p.normal.normalize_or_zero();
+        if normal == Vec3::ZERO || !normal.is_finite() {
+            return Err("the blocker's normal must be non-zero".into());
+        }
+        let card = Frame::look_at(p.center, p.center + normal, p.up).map_err(|e| e.to_string())?;
+        let shape = Superellipse::new(p.width, p.height, edges(p.edges), p.roundness, p.edge_curve)
+            .map_err(|e| e.to_string())?;
+        let source = match p.source {
+            BlockerSource::Light => light_source,
+            BlockerSource::Point(o) => Source::Point(o),
+            BlockerSource::Direction(d) => {
+                let d = d.normalize_or_zero();
+                if d == Vec3::ZERO || !d.is_finite() {
+                    return Err("the blocker's direction must be non-zero".into());
+                }
+                Source::Direction(d)
+            }
+        };
+        Ok(Self {
+            center: p.center,
+            normal,
+            card,
+            shape,
+            density: p.density,
+            one_minus_color: Vec3::ONE - p.color,
+            source,
+        })
+    }
+
+    /// The blocker's RGB factor at world point `p`: the segment from `p`
+    /// toward the source crosses the card's plane inside the card.
+    #[inline]
+    fn factor(&self, p: Vec3) -> Vec3 {
+        let (dir, t_max) = match self.source {
+            Source::Point(o) => (o - p, 1.0),
+            Source::Direction(d) => (-d, f32::INFINITY),
+        };
+        let denom = self.normal.dot(dir);
+        if denom == 0.0 {
+            return Vec3::ONE;
+        }
+        let t = self.normal.dot(self.center - p) / denom;
+        if !(t > 0.0 && t < t_max) {
+            return Vec3::ONE;
+        }
+        let hit = self.card.to_local(p + t * dir);
+        let clip = self.shape.clip(Vec2::new(hit.x, hit.y));
+        if clip <= 0.0 {
+            return Vec3::ONE;
+        }
+        Vec3::ONE - (self.density * clip) * self.one_minus_color
+    }
+}
+
+/// One compiled stage of Fig. 24.
+#[derive(Clone, Debug)]
+enum Stage {
+    /// Cuton and cutoff along light-space z.
+    Cut(CutOnOff),
+    /// The superellipse pyramid.
+    Shape,
+    /// A blocker (index into `Light::blockers`).
+    Blocker(usize),
+    /// Distance falloff (light-space distance, or z for parallel rays).
+    Falloff(DistanceFalloff),
+    /// Beam distribution with exponent n > 0.
+    Beam(f32),
+}
+
 /// A light compiled into the stages it uses, ready to evaluate.
+///
+/// Build one with [`Light::compile`]; evaluate with [`Light::illuminate`]
+/// (the renderer's hot path) or [`Light::probe`] (every factor, for the
+/// light meter).
 #[derive(Clone, Debug)]
 pub struct Light {
     /// The light's name.
     pub name: String,
-    /// Ambient effect scale.
+    /// Whether the light is on (`enabled` in the file); a disabled light
+    /// delivers nothing.
+    pub enabled: bool,
+    /// Ambient effect scale, >= 0.
     pub ambient: f32,
-    /// Diffuse effect scale.
+    /// Diffuse effect scale, >= 0.
     pub diffuse: f32,
-    /// Specular effect scale.
+    /// Specular effect scale, >= 0.
     pub specular: f32,
-    /// Integer light id.
+    /// Integer light id (section 2.7).
     pub id: i64,
-    apex: Vec3,
+    frame: Frame,
+    rays: Source,
+    parallel: bool,
+    /// intensity · color (after `intensity_at` scaling).
     intensity: Vec3,
+    /// intensity · ultraviolet.
+    ultraviolet: f32,
+    shape: Option<Shape>,
+    blockers: Vec<Blocker>,
+    stages: Vec<Stage>,
 }
 
 impl Light {
     /// Compiles a light from its description and the document's blockers.
+    ///
+    /// # Errors
+    /// [`LightError`] when the placement is degenerate, a blocker is
+    /// missing or malformed, a parameter is out of range, or the
+    /// `intensity_at` point receives no light.
     pub fn compile(desc: &LightDesc, blockers: &[BlockerDesc]) -> Result<Self, LightError> {
+        let name = &desc.name;
+        let invalid = |what: String| LightError::Invalid {
+            light: name.clone(),
+            what,
+        };
+        let p: &LightParams = &desc.params;
+        let frame = match p.placement {
+            Placement::LookAt { from, to, up } => Frame::look_at(from, to, up),
+            Placement::Matrix(m) => Frame::from_matrix(m),
+        }
+        .map_err(|e| LightError::Placement {
+            light: name.clone(),
+            what: e.to_string(),
+        })?;
+        let (rays, parallel) = match p.rays {
+            Rays::Radial => (Source::Point(frame.origin()), false),
+            Rays::Parallel => (Source::Direction(frame.axis()), true),
+            Rays::ParallelTo(d) => {
+                let d = d.normalize_or_zero();
+                if d == Vec3::ZERO || !d.is_finite() {
+                    return Err(invalid("`ray_direction` must be non-zero".into()));
+                }
+                (Source::Direction(d), true)
+            }
+        };
+        check_nonneg(name, "intensity", p.intensity)?;
+        check_nonneg(name, "ultraviolet", p.ultraviolet)?;
+        check_nonneg(name, "beam_distribution", p.beam_distribution)?;
+        check_nonneg(name, "falloff", p.falloff)?;
+        if !(p.color.is_finite() && p.color.min_element() >= 0.0) {
+            return Err(invalid("`color` must be finite and >= 0".into()));
+        }
+
+        let shape = p
+            .shape
+            .as_ref()
+            .map(Shape::new)
+            .transpose()
+            .map_err(invalid)?;
+        let mut stages = Vec::new();
+
+        // Cuton and cutoff (Fig. 24: "Clip to near/far planes").
+        let cut = &p.cut;
+        if cut.cuton.is_some() || cut.cutoff.is_some() {
+            let c = CutOnOff::new(
+                cut.cuton.unwrap_or(f32::NEG_INFINITY),
+                cut.cuton_edge,
+                cut.cutoff.unwrap_or(f32::INFINITY),
+                cut.cutoff_edge,
+                cut.edge_curve,
+            )
+            .map_err(|e| invalid(e.to_string()))?;
+            stages.push(Stage::Cut(c));
+        }
+        // The shape boundary.
+        if shape.is_some() {
+            stages.push(Stage::Shape);
+        }
+        // Blockers.
+        let mut compiled_blockers = Vec::new();
         for b in &desc.blockers {
-            if !blockers.iter().any(|x| &x.name == b) {
+            let Some(bd) = blockers.iter().find(|x| &x.name == b) else {
                 return Err(LightError::UnknownBlocker {
-                    light: desc.name.clone(),
+                    light: name.clone(),
                     blocker: b.clone(),
                 });
-            }
+            };
+            let blocker = Blocker::new(&bd.params, rays)
+                .map_err(|e| invalid(format!("blocker `{b}`: {e}")))?;
+            stages.push(Stage::Blocker(compiled_blockers.len()));
+            compiled_blockers.push(blocker);
         }
-        let apex = match desc.params.placement {
-            crate::params::Placement::LookAt { from, .. } => from,
-            crate::params::Placement::Matrix(m) => m.w_axis.truncate(),
+        // Intensity dropoff.
+        if p.falloff > 0.0 && p.intensity > 0.0 {
+            let m = p.max_intensity.unwrap_or(2.0 * p.intensity);
+            let f = DistanceFalloff::new(p.intensity, m, p.falloff_distance, p.falloff)
+                .map_err(|e| invalid(e.to_string()))?;
+            stages.push(Stage::Falloff(f));
+        }
+        if p.beam_distribution > 0.0 {
+            stages.push(Stage::Beam(p.beam_distribution));
+        }
+
+        let mut light = Self {
+            name: name.clone(),
+            enabled: desc.enabled,
+            ambient: p.ambient,
+            diffuse: p.diffuse,
+            specular: p.specular,
+            id: p.id,
+            frame,
+            rays,
+            parallel,
+            intensity: p.color * p.intensity,
+            ultraviolet: p.ultraviolet * p.intensity,
+            shape,
+            blockers: compiled_blockers,
+            stages,
         };
-        Ok(Self {
-            name: desc.name.clone(),
-            ambient: desc.params.ambient,
-            diffuse: desc.params.diffuse,
-            specular: desc.params.specular,
-            id: desc.params.id,
-            apex,
-            intensity: desc.params.color * desc.params.intensity,
-        })
+
+        // "The nominal intensity is specified at its origin or at a target
+        // point within the shape": scale so the target gets exactly K.
+        if let Some(target) = p.intensity_at {
+            let f = light.probe(target).factors;
+            let atten = f.cuton * f.cutoff * f.shape * f.falloff * f.beam;
+            if !(atten > 0.0 && atten.is_finite()) {
+                return Err(invalid(format!(
+                    "`intensity_at` = [{}, {}, {}] receives no light from it",
+                    target.x, target.y, target.z
+                )));
+            }
+            light.intensity /= atten;
+            light.ultraviolet /= atten;
+        }
+        Ok(light)
+    }
+
+    /// The light's placement: light space is this frame's space.
+    #[must_use]
+    pub fn frame(&self) -> &Frame {
+        &self.frame
+    }
+
+    /// Whether the rays are parallel (along the axis or a cheated
+    /// direction) rather than radial from the apex.
+    #[must_use]
+    pub fn is_parallel(&self) -> bool {
+        self.parallel
+    }
+
+    /// The number of compiled stages (features in use).
+    #[must_use]
+    pub fn stage_count(&self) -> usize {
+        self.stages.len()
     }
 
     /// The light arriving at world point `p`, or `None` when nothing
-    /// arrives (attenuation 0). Skeleton: a shapeless point light for now.
+    /// arrives (the attenuation reached 0, the light is disabled or dark,
+    /// or `p` is the apex of a radial light).
+    #[inline]
     #[must_use]
     pub fn illuminate(&self, p: Vec3) -> Option<Illumination> {
-        let d = self.apex - p;
-        let distance = d.length();
-        if distance <= 0.0 {
+        if !self.enabled {
+            return None;
+        }
+        let (to_light, distance) = self.direction(p)?;
+        let l = self.frame.to_local(p);
+        let mut atten = 1.0f32;
+        let mut filter = Vec3::ONE;
+        for stage in &self.stages {
+            match stage {
+                Stage::Cut(c) => atten *= c.eval(l.z),
+                Stage::Shape => atten *= self.shape_factor(l),
+                Stage::Blocker(i) => filter *= self.blockers[*i].factor(p),
+                Stage::Falloff(f) => atten *= f.factor(self.falloff_distance(l)),
+                Stage::Beam(n) => atten *= self.beam_factor(l, *n),
+            }
+            if atten <= 0.0 || filter.max_element() <= 0.0 {
+                return None;
+            }
+        }
+        let color = self.intensity * filter * atten;
+        if color.max_element() <= 0.0 && self.ultraviolet <= 0.0 {
             return None;
         }
         Some(Illumination {
-            color: self.intensity,
-            ultraviolet: 0.0,
-            to_light: d / distance,
+            color,
+            ultraviolet: self.ultraviolet * atten * filter.element_sum() / 3.0,
+            to_light,
             distance,
+        })
+    }
+
+    /// Every factor at world point `p`, each computed on its own, and what
+    /// arrives (the same color as [`Light::illuminate`]).
+    #[must_use]
+    pub fn probe(&self, p: Vec3) -> Probe {
+        let l = self.frame.to_local(p);
+        let mut f = Factors {
+            cuton: 1.0,
+            cutoff: 1.0,
+            shape: 1.0,
+            blockers: Vec3::ONE,
+            falloff: 1.0,
+            beam: 1.0,
+        };
+        for stage in &self.stages {
+            match stage {
+                Stage::Cut(c) => {
+                    f.cuton = c.cuton_factor(l.z);
+                    f.cutoff = c.cutoff_factor(l.z);
+                }
+                Stage::Shape => f.shape = self.shape_factor(l),
+                Stage::Blocker(i) => f.blockers *= self.blockers[*i].factor(p),
+                Stage::Falloff(x) => f.falloff = x.factor(self.falloff_distance(l)),
+                Stage::Beam(n) => f.beam = self.beam_factor(l, *n),
+            }
+        }
+        let (to_light, distance) = self.direction(p).unwrap_or((Vec3::ZERO, 0.0));
+        let atten = f.cuton * f.cutoff * f.shape * f.falloff * f.beam;
+        let lit = self.enabled && distance > 0.0;
+        let (color, ultraviolet) = if lit && atten > 0.0 && f.blockers.max_element() > 0.0 {
+            (
+                self.intensity * f.blockers * atten,
+                self.ultraviolet * atten * f.blockers.element_sum() / 3.0,
+            )
+        } else {
+            (Vec3::ZERO, 0.0)
+        };
+        Probe {
+            color,
+            ultraviolet,
+            to_light,
+            distance,
+            light_space: l,
+            factors: f,
+        }
+    }
+
+    /// Unit direction toward the light and the distance to go there.
+    #[inline]
+    fn direction(&self, p: Vec3) -> Option<(Vec3, f32)> {
+        match self.rays {
+            Source::Point(apex) => {
+                let d = apex - p;
+                let distance = d.length();
+                (distance > 0.0).then(|| (d / distance, distance))
+            }
+            Source::Direction(dir) => Some((-dir, f32::INFINITY)),
+        }
+    }
+
+    #[inline]
+    fn shape_factor(&self, l: Vec3) -> f32 {
+        self.shape.as_ref().map_or(1.0, |s| s.clip(l))
+    }
+
+    /// The distance the falloff is measured at: Euclidean from the apex
+    /// in light space for radial rays, along the axis for parallel rays.
+    #[inline]
+    fn falloff_distance(&self, l: Vec3) -> f32 {
+        if self.parallel {
+            l.z.max(0.0)
+        } else {
+            l.length()
+        }
+    }
+
+    /// The beam distribution (DECISIONS.md): `cos(pi/2 · min(theta /
+    /// theta_edge, 1))^n` with the angles measured on the plane z = 1 for
+    /// radial rays, and `cos(pi/2 · min(rho / rho_edge, 1))^n` for parallel
+    /// rays; a shapeless light has theta_edge = 90 degrees.
+    #[inline]
+    fn beam_factor(&self, l: Vec3, n: f32) -> f32 {
+        match &self.shape {
+            None => {
+                let theta = Vec2::new(l.x, l.y).length().atan2(l.z);
+                falloff::shapeless_beam(theta, n)
+            }
+            Some(shape) => {
+                if l.z <= 0.0 {
+                    return 0.0;
+                }
+                let (rho, r) = shape.edge_ratio(l);
+                if rho <= 0.0 {
+                    return 1.0;
+                }
+                if self.parallel {
+                    falloff::beam_ratio(1.0 / r, n)
+                } else {
+                    let theta_edge = (rho * r).atan();
+                    if theta_edge <= 0.0 {
+                        return 0.0;
+                    }
+                    falloff::beam(rho.atan(), theta_edge.min(FRAC_PI_2), n)
+                }
+            }
+        }
+    }
+}
+
+fn check_nonneg(light: &str, key: &str, v: f32) -> Result<(), LightError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(LightError::Invalid {
+            light: light.to_string(),
+            what: format!("`{key}` must be finite and >= 0, got {v}"),
         })
     }
 }

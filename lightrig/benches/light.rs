@@ -1,0 +1,150 @@
+//! Cost per light evaluation (section 3: a feature that is off costs
+//! nothing): a plain cone, a light with every feature of the model on, and
+//! a light whose features are present but disabled.
+
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use glam::{Vec2, Vec3};
+use lightrig::{
+    BlockerDesc, BlockerParams, CutParams, Light, LightDesc, LightParams, Placement, ShapeParams,
+    SideEdges,
+};
+use std::hint::black_box;
+
+fn points(n: usize) -> Vec<Vec3> {
+    // Fixed-seed xorshift: the same points every run.
+    let mut s = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 40) as f32 / (1u64 << 24) as f32
+    };
+    (0..n)
+        .map(|_| Vec3::new(next() * 6.0 - 3.0, next() * 0.2, next() * 6.0 - 3.0))
+        .collect()
+}
+
+fn desc(params: LightParams, blockers: Vec<String>) -> LightDesc {
+    LightDesc {
+        name: "key".into(),
+        enabled: true,
+        params: LightParams {
+            placement: Placement::LookAt {
+                from: Vec3::new(1.0, 5.0, 1.0),
+                to: Vec3::ZERO,
+                up: Vec3::Y,
+            },
+            ..params
+        },
+        blockers,
+        include: vec!["*".into()],
+        exclude: vec![],
+    }
+}
+
+fn cards() -> Vec<BlockerDesc> {
+    (0..2)
+        .map(|i| BlockerDesc {
+            name: format!("card{i}"),
+            params: BlockerParams {
+                center: Vec3::new(0.5 - i as f32, 2.0, 0.0),
+                normal: Vec3::Y,
+                up: Vec3::Z,
+                width: 0.3,
+                height: 0.2,
+                edges: SideEdges::symmetric(0.1, 0.1),
+                roundness: 0.3,
+                density: 0.8,
+                ..BlockerParams::default()
+            },
+        })
+        .collect()
+}
+
+fn bench(c: &mut Criterion) {
+    let pts = points(4096);
+    let blockers = cards();
+    let plain = Light::compile(&desc(LightParams::default(), vec![]), &[]).unwrap();
+    let full = Light::compile(
+        &desc(
+            LightParams {
+                shape: Some(ShapeParams {
+                    width: 0.6,
+                    height: 0.4,
+                    edges: SideEdges {
+                        left: 0.2,
+                        right: 0.1,
+                        top: 0.15,
+                        bottom: 0.05,
+                    },
+                    roundness: 0.4,
+                    shear: Vec2::new(0.1, -0.05),
+                    lamp_width: 0.2,
+                    lamp_height: 0.1,
+                    ..ShapeParams::default()
+                }),
+                cut: CutParams {
+                    cuton: Some(1.0),
+                    cuton_edge: 0.5,
+                    cutoff: Some(6.0),
+                    cutoff_edge: 1.0,
+                    ..CutParams::default()
+                },
+                falloff: 2.0,
+                falloff_distance: 4.0,
+                max_intensity: Some(3.0),
+                beam_distribution: 2.0,
+                ..LightParams::default()
+            },
+            vec!["card0".into(), "card1".into()],
+        ),
+        &blockers,
+    )
+    .unwrap();
+    // The plain cone again, with features present but switched off in the
+    // ways a file can say so: no cuton/cutoff, falloff 0, beam 0, no
+    // blockers. It must compile to the same stages as `plain`.
+    let off = Light::compile(
+        &desc(
+            LightParams {
+                falloff: 0.0,
+                beam_distribution: 0.0,
+                max_intensity: Some(5.0),
+                cut: CutParams::default(),
+                ..LightParams::default()
+            },
+            vec![],
+        ),
+        &blockers,
+    )
+    .unwrap();
+    assert_eq!(off.stage_count(), plain.stage_count());
+
+    let mut g = c.benchmark_group("illuminate");
+    g.throughput(criterion::Throughput::Elements(pts.len() as u64));
+    for (name, light) in [
+        ("plain_cone", &plain),
+        ("every_feature", &full),
+        ("features_off", &off),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter_batched_ref(
+                || (),
+                |_| {
+                    let mut sum = 0.0f32;
+                    for p in &pts {
+                        if let Some(i) = light.illuminate(black_box(*p)) {
+                            sum += i.color.x;
+                        }
+                    }
+                    black_box(sum)
+                },
+                BatchSize::SmallInput,
+            )
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

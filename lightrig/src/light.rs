@@ -598,6 +598,75 @@ impl Light {
         }
     }
 
+    /// A conservative bound of where along a ray this light can be
+    /// non-zero: the sub-interval of `[0, t_max]` of the ray `origin + t ·
+    /// dir` (world space, `dir` need not be unit; t in units of `dir`)
+    /// inside the light's outer pyramid (its bounding rectangle, which
+    /// contains the superellipse for every roundness) and between cuton −
+    /// cuton_edge and cutoff + cutoff_edge. `None` when the ray misses the
+    /// light entirely. Fog integrates only there (issue on fog; DECISIONS.md:
+    /// the light answers "on which span can it be non-zero").
+    #[must_use]
+    pub fn ray_span(&self, origin: Vec3, dir: Vec3, t_max: f32) -> Option<(f32, f32)> {
+        if !self.enabled || !(t_max > 0.0) {
+            return None;
+        }
+        let o = self.frame.to_local(origin);
+        let d = self.frame.dir_to_local(dir);
+        let mut t0 = 0.0f32;
+        let mut t1 = t_max;
+        // Keep the part of the ray where a·p + c <= 0 (p on the ray).
+        let mut clip = |a: Vec3, c: f32| -> bool {
+            let num = a.dot(o) + c;
+            let den = a.dot(d);
+            if den == 0.0 {
+                return num <= 0.0;
+            }
+            let t = -num / den;
+            if den > 0.0 {
+                t1 = t1.min(t);
+            } else {
+                t0 = t0.max(t);
+            }
+            t0 <= t1
+        };
+        for stage in &self.stages {
+            if let Stage::Cut(c) = stage {
+                let (lo, hi) = c.support();
+                if lo.is_finite() && !clip(-Vec3::Z, lo) {
+                    return None;
+                }
+                if hi.is_finite() && !clip(Vec3::Z, -hi) {
+                    return None;
+                }
+            }
+        }
+        if let Some(s) = &self.shape {
+            // z >= 0, and |offset| within the outer rectangle per side:
+            //  x − z·shear_x <= lamp_out_left + z·slope_out_left, etc.
+            if !clip(-Vec3::Z, 0.0) {
+                return None;
+            }
+            let left = (s.lamp.x + s.lamp_edges.left, s.slope.x + s.edges.left);
+            let right = (s.lamp.x + s.lamp_edges.right, s.slope.x + s.edges.right);
+            let top = (s.lamp.y + s.lamp_edges.top, s.slope.y + s.edges.top);
+            let bottom = (s.lamp.y + s.lamp_edges.bottom, s.slope.y + s.edges.bottom);
+            let sh = s.shear;
+            let planes = [
+                (Vec3::new(1.0, 0.0, -sh.x - left.1), -left.0),
+                (Vec3::new(-1.0, 0.0, sh.x - right.1), -right.0),
+                (Vec3::new(0.0, 1.0, -sh.y - top.1), -top.0),
+                (Vec3::new(0.0, -1.0, sh.y - bottom.1), -bottom.0),
+            ];
+            for (a, c) in planes {
+                if !clip(a, c) {
+                    return None;
+                }
+            }
+        }
+        (t0 < t1).then_some((t0, t1))
+    }
+
     /// Unit direction toward the light and the distance to go there.
     #[inline]
     fn direction(&self, p: Vec3) -> Option<(Vec3, f32)> {

@@ -509,3 +509,51 @@ proptest! {
         prop_assert!((a - b).abs() < 1e-3, "{a} vs {b}");
     }
 }
+
+proptest! {
+    #[test]
+    fn ray_span_bounds_every_lit_point(
+        params in any_params(),
+        o in (-6.0f32..6.0, -6.0f32..6.0, -3.0f32..8.0),
+        d in (-1.0f32..1.0, -1.0f32..1.0, -1.0f32..1.0),
+    ) {
+        let l = light(params);
+        let origin = Vec3::new(o.0, o.1, o.2);
+        let dir = Vec3::new(d.0, d.1, d.2);
+        prop_assume!(dir.length() > 0.1);
+        let t_max = 20.0;
+        let span = l.ray_span(origin, dir, t_max);
+        for k in 0..400 {
+            let t = t_max * (k as f32 + 0.5) / 400.0;
+            let lit = l.illuminate(origin + t * dir).is_some();
+            let inside = span.is_some_and(|(a, b)| t >= a - 1e-3 && t <= b + 1e-3);
+            prop_assert!(!lit || inside, "t = {t} lit outside the span {span:?}");
+        }
+    }
+}
+
+#[test]
+fn ray_span_of_a_cone_with_cutoff() {
+    let l = light(LightParams {
+        cut: CutParams {
+            cutoff: Some(4.0),
+            cutoff_edge: 1.0,
+            ..CutParams::default()
+        },
+        ..cone()
+    });
+    // Straight down the axis from behind the apex: lit from z = 0 to 5.
+    let (a, b) = l
+        .ray_span(Vec3::new(0.0, 0.0, -2.0), Vec3::Z, 100.0)
+        .unwrap();
+    assert!((a - 2.0).abs() < 1e-5 && (b - 7.0).abs() < 1e-5, "{a} {b}");
+    // A ray beside the cone misses it.
+    assert!(l
+        .ray_span(Vec3::new(10.0, 0.0, 1.0), Vec3::Y, 100.0)
+        .is_none());
+    // Across the cone at z = 2: outer half-width 1.2 on both sides.
+    let (a, b) = l
+        .ray_span(Vec3::new(-5.0, 0.0, 2.0), Vec3::X, 100.0)
+        .unwrap();
+    assert!((a - 3.8).abs() < 1e-4 && (b - 6.2).abs() < 1e-4, "{a} {b}");
+}

@@ -1,13 +1,172 @@
-//! `lightrig render` (being written).
+//! `lightrig render`: read a `.rig` scene, render it, write the EXR (and
+//! optionally a PNG), print a one-line summary.
 
-/// Arguments of `lightrig render`.
+use miette::{miette, LabeledSpan, NamedSource};
+use render::{RenderOptions, Window};
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Arguments of `lightrig render`. Values given here override the scene's
+/// `[render]` table.
 #[derive(clap::Args, Debug)]
 pub struct RenderArgs {
-    /// The scene.
-    pub scene: std::path::PathBuf,
+    /// The .rig scene to render (mesh paths in it are relative to its folder).
+    #[arg(value_name = "SCENE.rig")]
+    pub scene: PathBuf,
+
+    /// The multi-layer OpenEXR to write: the beauty as R G B A, one layer
+    /// per light (`key.R key.G key.B`, ...), Z, N.X N.Y N.Z, id and
+    /// ultraviolet. Written to a temporary file and renamed, so a failed
+    /// render leaves an earlier file intact.
+    #[arg(short, long, value_name = "OUT.exr")]
+    pub output: PathBuf,
+
+    /// Also write an 8-bit sRGB PNG of the beauty (of the crop alone with
+    /// --crop). [default: no PNG]
+    #[arg(long, value_name = "OUT.png")]
+    pub png: Option<PathBuf>,
+
+    /// Image width in pixels, 1 to 16384. [default: the scene's
+    /// `[render] width`, else 640]
+    #[arg(long, value_name = "W")]
+    pub width: Option<u32>,
+
+    /// Image height in pixels, 1 to 16384 (and at most 2^26 pixels in all).
+    /// [default: the scene's `[render] height`, else 360]
+    #[arg(long, value_name = "H")]
+    pub height: Option<u32>,
+
+    /// Samples per pixel, 1 to 4096, stratified. [default: the scene's
+    /// `[render] spp`, else 4]
+    #[arg(long, value_name = "N")]
+    pub spp: Option<u32>,
+
+    /// Render threads; 0 means one per core. The image is the same at any
+    /// thread count.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub threads: usize,
+
+    /// Render only the pixels X0 <= x < X1, Y0 <= y < Y1 of the full image
+    /// (row 0 at the top). The EXR keeps the full image as its display
+    /// window with the crop as its data window; the PNG holds the crop
+    /// alone. [default: the whole image]
+    #[arg(long, value_name = "X0,Y0,X1,Y1", value_parser = parse_crop)]
+    pub crop: Option<Window>,
+
+    /// No progress bar and no summary line. (The progress bar is also off
+    /// when stderr is not a terminal.)
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// Parses `X0,Y0,X1,Y1`.
+fn parse_crop(s: &str) -> Result<Window, String> {
+    let v: Vec<u32> = s
+        .split(',')
+        .map(|p| {
+            p.trim()
+                .parse::<u32>()
+                .map_err(|_| format!("`{p}` is not a pixel coordinate (expected X0,Y0,X1,Y1)"))
+        })
+        .collect::<Result<_, _>>()?;
+    match v[..] {
+        [x0, y0, x1, y1] if x0 < x1 && y0 < y1 => Ok(Window { x0, y0, x1, y1 }),
+        [_, _, _, _] => Err("the window is empty (need X0 < X1 and Y0 < Y1)".into()),
+        _ => Err(format!("expected four numbers X0,Y0,X1,Y1, got {}", v.len())),
+    }
+}
+
+/// Turns a `.rig` reader error into a diagnostic that shows the source
+/// with the offending key underlined.
+fn rig_diagnostic(err: lightrig::rig::Error) -> miette::Report {
+    let name = err
+        .file()
+        .map(|p| p.display().to_string())
+        .unwrap_or_else(|| "<string>".into());
+    let Some(span) = err.span() else {
+        // No source to show (the file could not be read): the message alone.
+        return miette!("{err}");
+    };
+    let key = err.key();
+    let heading = if key.is_empty() {
+        format!("{name}: {}", err.message())
+    } else {
+        format!("{name}: {key}: {}", err.message())
+    };
+    let label = LabeledSpan::new_primary_with_span(Some(err.kind().describe().to_string()), span);
+    let report = match err.help() {
+        Some(help) => miette!(labels = vec![label], help = help.to_string(), "{heading}"),
+        None => miette!(labels = vec![label], "{heading}"),
+    };
+    report.with_source_code(NamedSource::new(name, err.source_text().to_string()))
 }
 
 /// Runs the render.
-pub fn run(_args: RenderArgs) -> miette::Result<()> {
-    Err(miette::miette!("render is not implemented yet"))
+pub fn run(args: RenderArgs) -> miette::Result<()> {
+    let wall = Instant::now();
+    let mut doc = lightrig::rig::load(&args.scene).map_err(rig_diagnostic)?;
+    if let Some(w) = args.width {
+        doc.render.width = w;
+    }
+    if let Some(h) = args.height {
+        doc.render.height = h;
+    }
+    if let Some(spp) = args.spp {
+        doc.render.spp = spp;
+    }
+
+    let scene = render::Scene::from_document(&doc).map_err(|e| miette!("{e}"))?;
+    let options = RenderOptions {
+        threads: args.threads,
+        crop: args.crop,
+        progress: !args.quiet && std::io::stderr().is_terminal(),
+    };
+    let frame = render::render(&scene, &options).map_err(|e| miette!("{e}"))?;
+    render::write_exr(&frame, &args.output).map_err(|e| miette!("{e}"))?;
+    if let Some(png) = &args.png {
+        render::write_png(&frame, png).map_err(|e| miette!("{e}"))?;
+    }
+
+    if !args.quiet {
+        let s = scene.stats();
+        let r = frame.stats;
+        let w = frame.window;
+        let crop = if (w.width(), w.height()) == (frame.width, frame.height) {
+            String::new()
+        } else {
+            format!(" (crop {},{},{},{})", w.x0, w.y0, w.x1, w.y1)
+        };
+        eprintln!(
+            "{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s on {} threads, {:.2} M camera rays/s, total {:.3} s -> {}",
+            frame.width,
+            frame.height,
+            r.spp,
+            frame.lights.len(),
+            s.triangles,
+            s.bvh_build.as_secs_f64() * 1e3,
+            r.time.as_secs_f64(),
+            r.threads,
+            r.rays_per_second() / 1e6,
+            wall.elapsed().as_secs_f64(),
+            args.output.display(),
+        );
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crop_parsing() {
+        assert_eq!(
+            parse_crop("1, 2,30,40"),
+            Ok(Window { x0: 1, y0: 2, x1: 30, y1: 40 })
+        );
+        assert!(parse_crop("5,5,5,9").is_err());
+        assert!(parse_crop("1,2,3").is_err());
+        assert!(parse_crop("a,b,c,d").is_err());
+    }
 }

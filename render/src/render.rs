@@ -1,0 +1,435 @@
+//! The tile renderer: primary rays, shading per selected light, AOVs.
+
+use crate::camera::Camera;
+use crate::error::RenderError;
+use crate::sample::{cmj, pixel_seed, Filter};
+use crate::scene::Scene;
+use glam::Vec3;
+use rayon::prelude::*;
+use std::time::{Duration, Instant};
+
+/// Tile side in pixels: tiles are the unit of parallel work and of progress.
+pub const TILE: u32 = 32;
+
+/// A half-open pixel rectangle of the full image: columns `x0..x1`, rows
+/// `y0..y1`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Window {
+    /// First column.
+    pub x0: u32,
+    /// First row.
+    pub y0: u32,
+    /// One past the last column.
+    pub x1: u32,
+    /// One past the last row.
+    pub y1: u32,
+}
+
+impl Window {
+    /// Columns in the window.
+    #[must_use]
+    pub fn width(&self) -> u32 {
+        self.x1 - self.x0
+    }
+
+    /// Rows in the window.
+    #[must_use]
+    pub fn height(&self) -> u32 {
+        self.y1 - self.y0
+    }
+
+    /// Pixels in the window.
+    #[must_use]
+    pub fn pixels(&self) -> usize {
+        self.width() as usize * self.height() as usize
+    }
+}
+
+/// How to run a render (what the scene file does not say).
+#[derive(Clone, Debug, Default)]
+pub struct RenderOptions {
+    /// Worker threads; 0 means one per core (rayon's default).
+    pub threads: usize,
+    /// Render only this window of the full image (`--crop`); `None`, the
+    /// whole image.
+    pub crop: Option<Window>,
+    /// Show a progress bar on stderr (indicatif hides it anyway when stderr
+    /// is not a terminal).
+    pub progress: bool,
+}
+
+/// One light's layer: its contribution to every pixel of the window.
+#[derive(Clone, Debug)]
+pub struct LightLayer {
+    /// The light's name (the EXR layer name).
+    pub name: String,
+    /// Linear RGB per pixel, row-major over the window.
+    pub pixels: Vec<Vec3>,
+}
+
+/// Counts and times of one render.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RenderStats {
+    /// Samples per pixel.
+    pub spp: u32,
+    /// Camera rays traced.
+    pub camera_rays: u64,
+    /// Wall time from the first ray to the last pixel.
+    pub time: Duration,
+    /// Worker threads used.
+    pub threads: usize,
+}
+
+impl RenderStats {
+    /// Camera rays per second of wall time.
+    #[must_use]
+    pub fn rays_per_second(&self) -> f64 {
+        self.camera_rays as f64 / self.time.as_secs_f64().max(1e-9)
+    }
+}
+
+/// A rendered image: every AOV over the render window, row-major.
+///
+/// Conventions, per pixel (each pixel is a filter-weighted mean of its
+/// samples, see [`crate::sample::Filter`]):
+/// - `beauty`: linear RGB and alpha = the (weighted) fraction of samples
+///   that hit a surface. RGB is exactly the sum of the light layers, plus the
+///   background color times `1 − alpha` (black by default).
+/// - `lights[i]`: light `i`'s share of the surface color (ambient, diffuse,
+///   specular, and the fluorescence its ultraviolet causes).
+/// - `ultraviolet`: the ultraviolet channel arriving at the surface, summed
+///   over the lights selected for the object (not cosine-weighted; 0 on a
+///   miss).
+/// - `depth`, `normal`, `id` come from the one sample nearest the pixel's
+///   centre, so the three agree: `depth` is the distance from the camera
+///   along that ray (world units; `f32::INFINITY` on a miss), `normal` the
+///   world-space shading normal face-forwarded toward the camera (zero on a
+///   miss), `id` the object's index in the document as a float (`-1` on a
+///   miss).
+#[derive(Clone, Debug)]
+pub struct Frame {
+    /// Full image width (the EXR display window).
+    pub width: u32,
+    /// Full image height.
+    pub height: u32,
+    /// The rendered window (the EXR data window); every buffer holds
+    /// `window.pixels()` values.
+    pub window: Window,
+    /// Linear RGBA.
+    pub beauty: Vec<[f32; 4]>,
+    /// One layer per light, in [`Scene::lights`] order.
+    pub lights: Vec<LightLayer>,
+    /// Distance along the camera ray.
+    pub depth: Vec<f32>,
+    /// World-space normal.
+    pub normal: Vec<Vec3>,
+    /// Object index, or −1.
+    pub id: Vec<f32>,
+    /// Incident ultraviolet.
+    pub ultraviolet: Vec<f32>,
+    /// Counts and times.
+    pub stats: RenderStats,
+}
+
+/// One tile's output, row-major over the tile.
+struct Tile {
+    window: Window,
+    beauty: Vec<[f32; 4]>,
+    lights: Vec<Vec<Vec3>>,
+    depth: Vec<f32>,
+    normal: Vec<Vec3>,
+    id: Vec<f32>,
+    ultraviolet: Vec<f32>,
+}
+
+/// Renders the scene at its settings' size and samples.
+///
+/// Deterministic: a pixel's value depends only on the scene and the pixel's
+/// coordinates in the full image, never on the thread count, the tile order
+/// or the crop window.
+pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderError> {
+    let settings = scene.settings();
+    crate::scene::check_settings(settings, scene.file())?;
+    let (width, height) = (settings.width, settings.height);
+    let window = match options.crop {
+        None => Window {
+            x0: 0,
+            y0: 0,
+            x1: width,
+            y1: height,
+        },
+        Some(w) => {
+            let what = if w.x0 >= w.x1 || w.y0 >= w.y1 {
+                Some("the window is empty")
+            } else if w.x1 > width || w.y1 > height {
+                Some("the window leaves the image")
+            } else {
+                None
+            };
+            if let Some(what) = what {
+                return Err(RenderError::Crop {
+                    x0: w.x0,
+                    y0: w.y0,
+                    x1: w.x1,
+                    y1: w.y1,
+                    width,
+                    height,
+                    what: what.into(),
+                });
+            }
+            w
+        }
+    };
+    let camera = Camera::new(scene.camera(), width, height).map_err(|what| RenderError::Camera {
+        file: scene.file().to_string(),
+        what,
+    })?;
+
+    let mut tiles = Vec::new();
+    for y0 in (window.y0..window.y1).step_by(TILE as usize) {
+        for x0 in (window.x0..window.x1).step_by(TILE as usize) {
+            tiles.push(Window {
+                x0,
+                y0,
+                x1: (x0 + TILE).min(window.x1),
+                y1: (y0 + TILE).min(window.y1),
+            });
+        }
+    }
+
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(options.threads)
+        .build()
+        .map_err(|e| RenderError::Threads {
+            threads: options.threads,
+            message: e.to_string(),
+        })?;
+    let threads = pool.current_num_threads();
+    let bar = if options.progress {
+        let bar = indicatif::ProgressBar::new(tiles.len() as u64);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} rendering [{bar:40}] {percent:>3}% {elapsed_precise} (eta {eta})",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+        );
+        bar
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let filter = Filter::new(settings.filter);
+    let ctx = Context {
+        scene,
+        camera,
+        filter,
+        spp: settings.spp,
+        background: settings.background,
+    };
+
+    let start = Instant::now();
+    let rendered: Vec<Tile> = pool.install(|| {
+        tiles
+            .par_iter()
+            .map(|t| {
+                let tile = ctx.render_tile(*t);
+                bar.inc(1);
+                tile
+            })
+            .collect()
+    });
+    let time = start.elapsed();
+    bar.finish_and_clear();
+
+    // Gather the tiles into the window's buffers.
+    let n = window.pixels();
+    let nl = scene.lights().len();
+    let mut frame = Frame {
+        width,
+        height,
+        window,
+        beauty: vec![[0.0; 4]; n],
+        lights: scene
+            .lights()
+            .iter()
+            .map(|l| LightLayer {
+                name: l.name.clone(),
+                pixels: vec![Vec3::ZERO; n],
+            })
+            .collect(),
+        depth: vec![f32::INFINITY; n],
+        normal: vec![Vec3::ZERO; n],
+        id: vec![-1.0; n],
+        ultraviolet: vec![0.0; n],
+        stats: RenderStats {
+            spp: settings.spp,
+            camera_rays: n as u64 * u64::from(settings.spp),
+            time,
+            threads,
+        },
+    };
+    for tile in rendered {
+        let tw = tile.window.width() as usize;
+        for row in 0..tile.window.height() as usize {
+            let src = row * tw..(row + 1) * tw;
+            let dst_start = (tile.window.y0 - window.y0) as usize * window.width() as usize
+                + row * window.width() as usize
+                + (tile.window.x0 - window.x0) as usize;
+            let dst = dst_start..dst_start + tw;
+            frame.beauty[dst.clone()].copy_from_slice(&tile.beauty[src.clone()]);
+            for l in 0..nl {
+                frame.lights[l].pixels[dst.clone()].copy_from_slice(&tile.lights[l][src.clone()]);
+            }
+            frame.depth[dst.clone()].copy_from_slice(&tile.depth[src.clone()]);
+            frame.normal[dst.clone()].copy_from_slice(&tile.normal[src.clone()]);
+            frame.id[dst.clone()].copy_from_slice(&tile.id[src.clone()]);
+            frame.ultraviolet[dst].copy_from_slice(&tile.ultraviolet[src]);
+        }
+    }
+    Ok(frame)
+}
+
+/// Everything a worker needs, shared read-only.
+struct Context<'a> {
+    scene: &'a Scene,
+    camera: Camera,
+    filter: Filter,
+    spp: u32,
+    background: Vec3,
+}
+
+/// What a camera sample that hits a surface sees (the light shares are
+/// written to a caller's buffer).
+struct SurfaceSample {
+    t: f32,
+    normal: Vec3,
+    object: u32,
+    ultraviolet: f32,
+}
+
+impl Context<'_> {
+    fn render_tile(&self, window: Window) -> Tile {
+        let n = window.pixels();
+        let nl = self.scene.lights().len();
+        let mut tile = Tile {
+            window,
+            beauty: Vec::with_capacity(n),
+            lights: vec![Vec::with_capacity(n); nl],
+            depth: Vec::with_capacity(n),
+            normal: Vec::with_capacity(n),
+            id: Vec::with_capacity(n),
+            ultraviolet: Vec::with_capacity(n),
+        };
+        let mut shares = vec![Vec3::ZERO; nl];
+        let mut sums = vec![Vec3::ZERO; nl];
+        for y in window.y0..window.y1 {
+            for x in window.x0..window.x1 {
+                self.render_pixel(x, y, &mut tile, &mut shares, &mut sums);
+            }
+        }
+        tile
+    }
+
+    fn render_pixel(&self, x: u32, y: u32, tile: &mut Tile, shares: &mut [Vec3], sums: &mut [Vec3]) {
+        let seed = pixel_seed(x, y);
+        let r = self.filter.radius();
+        let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
+        sums.fill(Vec3::ZERO);
+        let mut beauty = Vec3::ZERO;
+        let (mut alpha, mut weights, mut ultraviolet) = (0.0f32, 0.0f32, 0.0f32);
+        // The sample nearest the centre supplies depth, normal and id.
+        let mut nearest = f32::INFINITY;
+        let (mut depth, mut normal, mut id) = (f32::INFINITY, Vec3::ZERO, -1.0f32);
+        for s in 0..self.spp {
+            let (u, v) = cmj(s, self.spp, seed);
+            let (dx, dy) = ((2.0 * u - 1.0) * r, (2.0 * v - 1.0) * r);
+            let w = self.filter.weight(dx, dy);
+            let sample = self.trace(cx + dx, cy + dy, shares);
+            let d2 = dx * dx + dy * dy;
+            match sample {
+                Some(hit) => {
+                    let mut color = Vec3::ZERO;
+                    for (sum, share) in sums.iter_mut().zip(shares.iter()) {
+                        *sum += w * *share;
+                        color += *share;
+                    }
+                    beauty += w * color;
+                    alpha += w;
+                    ultraviolet += w * hit.ultraviolet;
+                    if d2 < nearest {
+                        nearest = d2;
+                        depth = hit.t;
+                        normal = hit.normal;
+                        id = hit.object as f32;
+                    }
+                }
+                None => {
+                    beauty += w * self.background;
+                    if d2 < nearest {
+                        nearest = d2;
+                        depth = f32::INFINITY;
+                        normal = Vec3::ZERO;
+                        id = -1.0;
+                    }
+                }
+            }
+            weights += w;
+        }
+        let norm = if weights > 0.0 { 1.0 / weights } else { 0.0 };
+        let b = beauty * norm;
+        tile.beauty.push([b.x, b.y, b.z, alpha * norm]);
+        for (layer, sum) in tile.lights.iter_mut().zip(sums.iter()) {
+            layer.push(*sum * norm);
+        }
+        tile.depth.push(depth);
+        tile.normal.push(normal);
+        tile.id.push(id);
+        tile.ultraviolet.push(ultraviolet * norm);
+    }
+
+    /// Traces the camera ray through image position `(px, py)` and shades
+    /// the hit, writing each light's share into `shares`.
+    #[inline]
+    fn trace(&self, px: f32, py: f32, shares: &mut [Vec3]) -> Option<SurfaceSample> {
+        let ray = self.camera.ray(px, py);
+        let scene = self.scene;
+        let Some(hit) = scene.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY) else {
+            return None;
+        };
+        let p = ray.origin + ray.direction * hit.t;
+        let v = -ray.direction;
+        // Face-forward toward the viewer; the shading normal is flipped to
+        // the geometric normal's side.
+        let ng = scene.geometric_normal(hit.triangle);
+        let mut n = scene.shading_normal(&hit, ray.origin, ray.direction);
+        if ng.dot(v) < 0.0 {
+            n = -n;
+        }
+        if n.dot(v) < 0.0 {
+            // A smooth normal bent away from the viewer: shade with the
+            // facing geometric normal rather than from behind.
+            n = if ng.dot(v) < 0.0 { -ng } else { ng };
+        }
+        let object_index = scene.object_of(hit.triangle);
+        let material = scene.material_of(hit.triangle);
+        let lights = scene.lights();
+        shares.fill(Vec3::ZERO);
+        let mut ultraviolet = 0.0;
+        for &l in &scene.objects()[object_index as usize].lights {
+            let light = &lights[l as usize];
+            let Some(illumination) = light.illuminate(p) else {
+                continue;
+            };
+            // Shadows (a later issue) scale `illumination` here, by the
+            // visibility of the light from `p`.
+            ultraviolet += illumination.ultraviolet;
+            shares[l as usize] = material.shade(light, &illumination, n, v);
+        }
+        Some(SurfaceSample {
+            t: hit.t,
+            normal: n,
+            object: object_index,
+            ultraviolet,
+        })
+    }
+}

@@ -1,0 +1,519 @@
+//! A renderable scene: every object's triangles in world space under one
+//! BVH, with per-triangle object and material, compiled lights and the light
+//! selection of each object.
+
+use crate::error::{file_label, RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
+use crate::mesh;
+use crate::primitive::tessellate;
+use crate::shade::Material;
+use glam::{Mat3, Mat4, Vec3, Vec3A};
+use lightrig::{
+    CameraDesc, Document, Geometry, Light, LightDesc, PixelFilter, Placement, Primitive,
+    RenderSettings,
+};
+use obvhs::bvh2::builder::build_bvh2_from_tris;
+use obvhs::bvh2::Bvh2;
+use obvhs::ray::{Ray, RayHit};
+use obvhs::rt_triangle::RtTriangle;
+use obvhs::triangle::Triangle;
+use obvhs::BvhBuildParams;
+use std::time::{Duration, Instant};
+
+/// Light names that would collide with the EXR's own layers.
+pub const RESERVED_LAYER_NAMES: &[&str] =
+    &["R", "G", "B", "A", "Z", "N", "id", "ultraviolet", "fog", "beauty"];
+
+/// The BVH preset: obvhs's BVH2 with `BvhBuildParams::fast_build()`.
+///
+/// Chosen by measurement (`cargo bench -p render --bench render`, the
+/// Fig. 2 scene of primitives, about 14k triangles, and the peers' 20k
+/// triangle `scene.obj`, 2 cores): BVH2 traversal beat CWBVH at every
+/// preset (as `../shared/NOTES.md` found too), and among the BVH2 presets
+/// the slower builds bought no measurable speed on camera rays (within
+/// run-to-run noise of 3 %) while `medium_build` and `slow_build` cost
+/// 1.5x and 4x the build time of `fast_build`; `fastest_build` (one
+/// primitive per leaf, no reinsertion) traced about 10 % slower. The figures
+/// are in the benchmark's doc comment.
+pub const BVH_PRESET: BvhBuildParams = BvhBuildParams::fast_build();
+
+/// One `[[object]]` as the renderer sees it.
+#[derive(Clone, Debug)]
+pub struct SceneObject {
+    /// The object's name.
+    pub name: String,
+    /// Indices into [`Scene::lights`] of the lights that light it, in
+    /// light order.
+    pub lights: Vec<u32>,
+}
+
+/// A triangle hit by a ray.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hit {
+    /// Distance along the (unit) ray direction.
+    pub t: f32,
+    /// Index of the triangle, in the scene's (BVH) order.
+    pub triangle: u32,
+}
+
+/// Counts and timings of scene construction.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SceneStats {
+    /// Triangles in the BVH (degenerate ones dropped).
+    pub triangles: usize,
+    /// Wall time of the BVH build (including the reordering of triangles).
+    pub bvh_build: Duration,
+    /// Wall time of tessellation and mesh loading.
+    pub geometry: Duration,
+}
+
+/// A document turned into something to trace. See [`Scene::from_document`].
+pub struct Scene {
+    bvh: Option<Bvh2>,
+    /// Triangles in BVH leaf order: `bvh` leaf index `i` is `triangles[i]`.
+    triangles: Vec<RtTriangle>,
+    /// Per triangle (BVH order): index into `objects`.
+    tri_object: Vec<u32>,
+    /// Per triangle (BVH order): index into `materials`.
+    tri_material: Vec<u32>,
+    /// Per triangle (BVH order): index into `vertex_normals`, or `u32::MAX`
+    /// for flat shading.
+    tri_normals: Vec<u32>,
+    /// World-space vertex normals of the triangles that have them.
+    vertex_normals: Vec<[Vec3; 3]>,
+    objects: Vec<SceneObject>,
+    materials: Vec<Material>,
+    lights: Vec<Light>,
+    camera: CameraDesc,
+    settings: RenderSettings,
+    file: String,
+    stats: SceneStats,
+}
+
+/// Geometry of one object before the BVH: world-space triangles.
+#[derive(Default)]
+struct Soup {
+    triangles: Vec<Triangle>,
+    object: Vec<u32>,
+    material: Vec<u32>,
+    normals: Vec<u32>,
+    vertex_normals: Vec<[Vec3; 3]>,
+}
+
+impl Scene {
+    /// Builds the scene: checks the render settings (image size within
+    /// [`MAX_SIDE`] and [`MAX_PIXELS`], spp within 1..=[`MAX_SPP`]),
+    /// compiles every enabled light (plus the lights mesh files define,
+    /// placed by their object's transform), tessellates primitives, loads
+    /// meshes, transforms everything to world space, drops degenerate
+    /// triangles, records for each object the lights that light it
+    /// ([`lightrig::select::is_lit`]) and builds one BVH ([`BVH_PRESET`]).
+    ///
+    /// Objects without a material get the default material; mesh parts with
+    /// a file color get the default material in that color.
+    pub fn from_document(doc: &Document) -> Result<Self, RenderError> {
+        let file = file_label(doc);
+        check_settings(&doc.render, &file)?;
+
+        // Materials: the document's, then per-color defaults for mesh parts.
+        let mut materials: Vec<Material> = doc.materials.iter().map(Material::from_desc).collect();
+        let default_material = materials.len() as u32;
+        materials.push(Material::default_with_color(
+            lightrig::MaterialDesc::default().color,
+        ));
+
+        let geometry_start = Instant::now();
+        let mut soup = Soup::default();
+        let mut light_descs: Vec<LightDesc> =
+            doc.lights.iter().filter(|l| l.enabled).cloned().collect();
+        for (index, object) in doc.objects.iter().enumerate() {
+            let world_from_object = object.transform.matrix();
+            check_transform(&world_from_object).map_err(|what| RenderError::Transform {
+                file: file.clone(),
+                object: object.name.clone(),
+                what,
+            })?;
+            let material = match &object.material {
+                None => None,
+                Some(name) => Some(
+                    doc.materials
+                        .iter()
+                        .position(|m| &m.name == name)
+                        .ok_or_else(|| RenderError::UnknownMaterial {
+                            file: file.clone(),
+                            object: object.name.clone(),
+                            material: name.clone(),
+                        })? as u32,
+                ),
+            };
+            let before = soup.triangles.len();
+            let what = match &object.geometry {
+                Geometry::Primitive(p) => {
+                    let t = tessellate(p);
+                    soup.add(
+                        &t.positions,
+                        None,
+                        &t.triangles,
+                        &world_from_object,
+                        index as u32,
+                        material.unwrap_or(default_material),
+                    );
+                    format!("primitive = \"{}\"", primitive_name(p))
+                }
+                Geometry::Mesh(path) => {
+                    let loaded = mesh::load(path).map_err(|source| RenderError::Mesh {
+                        file: file.clone(),
+                        object: object.name.clone(),
+                        mesh: path.clone(),
+                        source,
+                    })?;
+                    for part in &loaded.parts {
+                        let m = match (material, part.color) {
+                            (Some(m), _) => m,
+                            (None, Some(color)) => {
+                                materials.push(Material::default_with_color(color));
+                                (materials.len() - 1) as u32
+                            }
+                            (None, None) => default_material,
+                        };
+                        soup.add(
+                            &part.positions,
+                            part.normals.as_deref(),
+                            &part.triangles,
+                            &world_from_object,
+                            index as u32,
+                            m,
+                        );
+                    }
+                    for light in loaded.lights {
+                        light_descs.push(place_light(light, &world_from_object));
+                    }
+                    format!("mesh = \"{}\"", path.display())
+                }
+            };
+            if soup.triangles.len() == before {
+                return Err(RenderError::NoTriangles {
+                    file: file.clone(),
+                    object: object.name.clone(),
+                    what,
+                });
+            }
+        }
+        let geometry = geometry_start.elapsed();
+
+        // Lights: names unique and not reserved, each compiled once.
+        for (i, l) in light_descs.iter().enumerate() {
+            let what = if RESERVED_LAYER_NAMES.contains(&l.name.as_str()) {
+                Some("the name of a reserved EXR layer (R G B A Z N id ultraviolet fog beauty)")
+            } else if l.name.is_empty() {
+                Some("a light needs a name (it names its EXR layer)")
+            } else if light_descs[..i].iter().any(|o| o.name == l.name) {
+                Some("two lights have this name")
+            } else {
+                None
+            };
+            if let Some(what) = what {
+                return Err(RenderError::LightName {
+                    file,
+                    name: l.name.clone(),
+                    what: what.into(),
+                });
+            }
+        }
+        let lights = light_descs
+            .iter()
+            .map(|l| Light::compile(l, &doc.blockers))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|source| RenderError::Light {
+                file: file.clone(),
+                source,
+            })?;
+        let objects = doc
+            .objects
+            .iter()
+            .map(|o| SceneObject {
+                name: o.name.clone(),
+                lights: light_descs
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, l)| is_lit(l, o))
+                    .map(|(i, _)| i as u32)
+                    .collect(),
+            })
+            .collect();
+
+        // One BVH over everything; then triangles and their data reordered
+        // into leaf order, so a leaf index is a triangle index.
+        let build_start = Instant::now();
+        let mut scene = Scene {
+            bvh: None,
+            triangles: Vec::new(),
+            tri_object: Vec::new(),
+            tri_material: Vec::new(),
+            tri_normals: Vec::new(),
+            vertex_normals: soup.vertex_normals,
+            objects,
+            materials,
+            lights,
+            camera: doc.camera.clone(),
+            settings: doc.render.clone(),
+            file,
+            stats: SceneStats::default(),
+        };
+        if !soup.triangles.is_empty() {
+            let bvh = build_bvh2_from_tris(&soup.triangles, BVH_PRESET, &mut Duration::default());
+            let order = &bvh.primitive_indices;
+            scene.triangles = order
+                .iter()
+                .map(|&i| RtTriangle::from(&soup.triangles[i as usize]))
+                .collect();
+            scene.tri_object = order.iter().map(|&i| soup.object[i as usize]).collect();
+            scene.tri_material = order.iter().map(|&i| soup.material[i as usize]).collect();
+            scene.tri_normals = order.iter().map(|&i| soup.normals[i as usize]).collect();
+            scene.bvh = Some(bvh);
+        }
+        scene.stats = SceneStats {
+            triangles: soup.triangles.len(),
+            bvh_build: build_start.elapsed(),
+            geometry,
+        };
+        Ok(scene)
+    }
+
+    /// The closest triangle along `origin + t * direction`, `t` in
+    /// `(t_min, t_max)`; `direction` must be unit length and finite.
+    #[inline]
+    #[must_use]
+    pub fn intersect(&self, origin: Vec3, direction: Vec3, t_min: f32, t_max: f32) -> Option<Hit> {
+        let bvh = self.bvh.as_ref()?;
+        let ray = Ray::new(origin.into(), direction.into(), t_min, t_max);
+        let mut hit = RayHit::none();
+        if bvh.ray_traverse(ray, &mut hit, |ray, id| self.triangles[id].intersect(ray)) {
+            Some(Hit {
+                t: hit.t,
+                triangle: hit.primitive_id,
+            })
+        } else {
+            None
+        }
+    }
+
+    /// The unit geometric normal of a triangle (counter-clockwise winding
+    /// faces out), world space.
+    #[inline]
+    #[must_use]
+    pub fn geometric_normal(&self, triangle: u32) -> Vec3 {
+        Vec3::from(self.triangles[triangle as usize].compute_normal())
+    }
+
+    /// The shading normal at a hit: interpolated vertex normals where the
+    /// mesh provides them, else the geometric normal. Not face-forwarded.
+    #[inline]
+    #[must_use]
+    pub fn shading_normal(&self, hit: &Hit, origin: Vec3, direction: Vec3) -> Vec3 {
+        let ng = self.geometric_normal(hit.triangle);
+        let k = self.tri_normals[hit.triangle as usize];
+        if k == u32::MAX {
+            return ng;
+        }
+        let tri = &self.triangles[hit.triangle as usize];
+        let ray = Ray::new_inf(origin.into(), direction.into());
+        let (u, v) = barycentric(tri, &ray);
+        let [n0, n1, n2] = self.vertex_normals[k as usize];
+        let n = (n0 * (1.0 - u - v) + n1 * u + n2 * v).normalize_or_zero();
+        if n == Vec3::ZERO {
+            ng
+        } else {
+            n
+        }
+    }
+
+    /// Index into [`Scene::objects`] of the object a triangle belongs to.
+    #[inline]
+    #[must_use]
+    pub fn object_of(&self, triangle: u32) -> u32 {
+        self.tri_object[triangle as usize]
+    }
+
+    /// The material of a triangle.
+    #[inline]
+    #[must_use]
+    pub fn material_of(&self, triangle: u32) -> &Material {
+        &self.materials[self.tri_material[triangle as usize] as usize]
+    }
+
+    /// The objects, in document order (an object's index is its `id`).
+    #[must_use]
+    pub fn objects(&self) -> &[SceneObject] {
+        &self.objects
+    }
+
+    /// The compiled lights: the document's enabled lights in order, then
+    /// those the mesh files define. Each has an EXR layer.
+    #[must_use]
+    pub fn lights(&self) -> &[Light] {
+        &self.lights
+    }
+
+    /// The camera table.
+    #[must_use]
+    pub fn camera(&self) -> &CameraDesc {
+        &self.camera
+    }
+
+    /// The render settings (size, samples, filter, background).
+    #[must_use]
+    pub fn settings(&self) -> &RenderSettings {
+        &self.settings
+    }
+
+    /// The `.rig` file, for messages.
+    #[must_use]
+    pub fn file(&self) -> &str {
+        &self.file
+    }
+
+    /// Triangle count and timings.
+    #[must_use]
+    pub fn stats(&self) -> SceneStats {
+        self.stats
+    }
+}
+
+/// Light selection: whether `light` lights `object`. The one place the
+/// renderer asks, so the rule stays in `lightrig::select`.
+fn is_lit(light: &LightDesc, object: &lightrig::ObjectDesc) -> bool {
+    lightrig::select::is_lit(light, object)
+}
+
+/// Barycentric (u, v) of the ray's hit on `tri` (weights of v1 and v2).
+fn barycentric(tri: &RtTriangle, ray: &Ray) -> (f32, f32) {
+    // Same algebra as RtTriangle::intersect (e1 = v0 - v1, e2 = v2 - v0).
+    let c = tri.v0 - ray.origin;
+    let r = ray.direction.cross(c);
+    let inv_det = 1.0 / tri.ng.dot(ray.direction);
+    (r.dot(tri.e2) * inv_det, r.dot(tri.e1) * inv_det)
+}
+
+impl Soup {
+    /// Adds a mesh in object space, transformed to world space; drops
+    /// triangles with out-of-range indices, non-finite vertices or zero
+    /// area.
+    fn add(
+        &mut self,
+        positions: &[Vec3],
+        normals: Option<&[Vec3]>,
+        triangles: &[[u32; 3]],
+        world_from_object: &Mat4,
+        object: u32,
+        material: u32,
+    ) {
+        let world: Vec<Vec3> = positions
+            .iter()
+            .map(|&p| world_from_object.transform_point3(p))
+            .collect();
+        let normal_from_object = Mat3::from_mat4(*world_from_object).inverse().transpose();
+        let normals = normals.filter(|n| n.len() == positions.len());
+        for &[a, b, c] in triangles {
+            let (a, b, c) = (a as usize, b as usize, c as usize);
+            if a >= world.len() || b >= world.len() || c >= world.len() {
+                continue;
+            }
+            let (p0, p1, p2) = (world[a], world[b], world[c]);
+            let area = (p1 - p0).cross(p2 - p0);
+            if !(p0.is_finite() && p1.is_finite() && p2.is_finite()) || area.length_squared() == 0.0
+            {
+                continue;
+            }
+            self.triangles.push(Triangle {
+                v0: Vec3A::from(p0),
+                v1: Vec3A::from(p1),
+                v2: Vec3A::from(p2),
+            });
+            self.object.push(object);
+            self.material.push(material);
+            let smooth = normals.map(|n| {
+                [n[a], n[b], n[c]].map(|n| (normal_from_object * n).normalize_or_zero())
+            });
+            match smooth {
+                Some(n) if n.iter().all(|v| v.is_finite() && *v != Vec3::ZERO) => {
+                    self.normals.push(self.vertex_normals.len() as u32);
+                    self.vertex_normals.push(n);
+                }
+                _ => self.normals.push(u32::MAX),
+            }
+        }
+    }
+}
+
+/// Places a light from a mesh file by its object's transform.
+fn place_light(mut light: LightDesc, world_from_object: &Mat4) -> LightDesc {
+    light.params.placement = match light.params.placement {
+        Placement::LookAt { from, to, up } => Placement::LookAt {
+            from: world_from_object.transform_point3(from),
+            to: world_from_object.transform_point3(to),
+            up: world_from_object.transform_vector3(up),
+        },
+        Placement::Matrix(m) => Placement::Matrix(*world_from_object * m),
+    };
+    light
+}
+
+fn check_transform(m: &Mat4) -> Result<(), String> {
+    if !m.is_finite() {
+        return Err("not finite".into());
+    }
+    let det = m.determinant();
+    if det == 0.0 || !det.is_finite() {
+        return Err("the transform is singular (a zero scale)".into());
+    }
+    Ok(())
+}
+
+/// Checks size and samples (also what the command line overrides).
+pub(crate) fn check_settings(s: &RenderSettings, file: &str) -> Result<(), RenderError> {
+    let resolution = |what: String| RenderError::Resolution {
+        file: file.to_string(),
+        width: s.width,
+        height: s.height,
+        what,
+    };
+    if s.width == 0 || s.height == 0 {
+        return Err(resolution("the image has no pixels".into()));
+    }
+    if s.width > MAX_SIDE || s.height > MAX_SIDE {
+        return Err(resolution(format!("at most {MAX_SIDE} pixels per side")));
+    }
+    if u64::from(s.width) * u64::from(s.height) > MAX_PIXELS {
+        return Err(resolution(format!("at most {MAX_PIXELS} pixels in all")));
+    }
+    if s.spp == 0 || s.spp > MAX_SPP {
+        return Err(RenderError::Samples {
+            file: file.to_string(),
+            spp: s.spp,
+        });
+    }
+    match s.filter {
+        PixelFilter::Box => {}
+        PixelFilter::Triangle { radius } | PixelFilter::Gaussian { radius } => {
+            if !(radius > 0.0 && radius.is_finite() && radius <= 16.0) {
+                return Err(RenderError::Filter {
+                    file: file.to_string(),
+                    radius,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+fn primitive_name(p: &Primitive) -> &'static str {
+    match p {
+        Primitive::Plane { .. } => "plane",
+        Primitive::Box { .. } => "box",
+        Primitive::Sphere { .. } => "sphere",
+        Primitive::Cylinder { .. } => "cylinder",
+        Primitive::Cone { .. } => "cone",
+        Primitive::Disk { .. } => "disk",
+        Primitive::Torus { .. } => "torus",
+    }
+}

@@ -1,0 +1,3 @@
+//! Shared scenes of the integration tests.
+
+pub mod fig02;

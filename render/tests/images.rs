@@ -1,0 +1,526 @@
+//! Integration tests of the renderer on small images: where the lights
+//! land, selection, layer sums, determinism, crops, EXR/PNG output, errors.
+//! Shadows are not rendered yet, so every test is about direct light alone.
+
+mod common;
+
+use common::fig02::{self, fig02};
+use glam::Vec3;
+use lightrig::*;
+use render::{render, Frame, RenderOptions, Scene, Window};
+
+fn render_doc(doc: &Document, options: &RenderOptions) -> Frame {
+    let scene = Scene::from_document(doc).expect("scene");
+    render(&scene, options).expect("render")
+}
+
+fn opts(threads: usize) -> RenderOptions {
+    RenderOptions {
+        threads,
+        crop: None,
+        progress: false,
+    }
+}
+
+fn layer<'a>(frame: &'a Frame, name: &str) -> &'a [Vec3] {
+    &frame
+        .lights
+        .iter()
+        .find(|l| l.name == name)
+        .unwrap_or_else(|| panic!("no layer {name}"))
+        .pixels
+}
+
+/// Object indices of the Fig. 2 document.
+const FLOOR: f32 = 0.0;
+const TORUS: f32 = 4.0;
+
+mod lights_land_where_they_should {
+    use super::*;
+
+    /// A floor seen from above, one soft spot light aimed at a point of it.
+    fn spot_on_floor(aim: Vec3) -> (Document, render::Camera) {
+        let mut key = fig02::key();
+        key.params.placement = Placement::LookAt {
+            from: aim + Vec3::new(0.5, 5.0, 0.3),
+            to: aim,
+            up: Vec3::Z,
+        };
+        key.params.falloff = 0.0;
+        key.params.intensity = 1.0;
+        let (inner, outer) = (8f32.to_radians().tan(), 12f32.to_radians().tan());
+        key.params.shape = Some(ShapeParams {
+            width: inner,
+            height: inner,
+            edges: SideEdges::symmetric(outer - inner, outer - inner),
+            ..ShapeParams::default()
+        });
+        let mut floor = fig02::object(
+            "floor",
+            Primitive::Plane { size: 20.0 },
+            Vec3::ZERO,
+            Vec3::ZERO,
+            Vec3::ONE,
+        );
+        floor.material = None;
+        let doc = Document {
+            render: RenderSettings {
+                width: 64,
+                height: 48,
+                spp: 4,
+                ..RenderSettings::default()
+            },
+            camera: CameraDesc {
+                from: Vec3::new(0.0, 9.0, 3.0),
+                to: Vec3::ZERO,
+                up: Vec3::Y,
+                projection: CameraProjection::Perspective {
+                    fov_y: 50f32.to_radians(),
+                },
+            },
+            lights: vec![key],
+            objects: vec![floor],
+            ..Document::default()
+        };
+        let camera = render::Camera::new(&doc.camera, 64, 48).unwrap();
+        (doc, camera)
+    }
+
+    #[test]
+    fn the_key_pool_is_centred_on_the_aim_point() {
+        for aim in [Vec3::ZERO, Vec3::new(-1.5, 0.0, 0.8), Vec3::new(2.0, 0.0, -1.0)] {
+            let (doc, camera) = spot_on_floor(aim);
+            let frame = render_doc(&doc, &opts(0));
+            let key = layer(&frame, "key");
+            let (ax, ay) = camera.project(aim).unwrap();
+            let (mut sum, mut cx, mut cy, mut max) = (0.0f32, 0.0f32, 0.0f32, (0.0f32, 0usize));
+            for (i, c) in key.iter().enumerate() {
+                let (x, y) = ((i % 64) as f32 + 0.5, (i / 64) as f32 + 0.5);
+                let v = c.x;
+                sum += v;
+                cx += v * x;
+                cy += v * y;
+                if v > max.0 {
+                    max = (v, i);
+                }
+            }
+            assert!(sum > 0.0, "the key lights nothing");
+            let (cx, cy) = (cx / sum, cy / sum);
+            assert!(
+                (cx - ax).abs() < 1.5 && (cy - ay).abs() < 1.5,
+                "aim {aim}: pool centroid ({cx}, {cy}) vs projected aim ({ax}, {ay})"
+            );
+            // The brightest pixel is inside the pool's core, near the aim.
+            let (mx, my) = ((max.1 % 64) as f32 + 0.5, (max.1 / 64) as f32 + 0.5);
+            assert!((mx - ax).hypot(my - ay) < 4.0);
+            // Far from the aim point there is no key light at all.
+            for (i, c) in key.iter().enumerate() {
+                let (x, y) = ((i % 64) as f32 + 0.5, (i / 64) as f32 + 0.5);
+                if (x - ax).hypot(y - ay) > 16.0 {
+                    assert_eq!(*c, Vec3::ZERO, "pixel ({x}, {y}) lit far from the aim");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn fig02_key_lights_the_objects_inside_its_cone_only() {
+        let doc = fig02(64, 48, 1);
+        let frame = render_doc(&doc, &opts(0));
+        let key = layer(&frame, "key");
+        let camera = render::Camera::new(&doc.camera, 64, 48).unwrap();
+        // The aim point (between the cylinder and the cube) projects into
+        // the pool: the key is at full strength around it.
+        let (ax, ay) = camera.project(Vec3::new(0.0, 0.6, -0.4)).unwrap();
+        let i = ay as usize * 64 + ax as usize;
+        assert!(key[i].x > 0.05, "no key at the aim point: {}", key[i]);
+        // The top corners of the wall are far outside the 25-degree cone.
+        assert_eq!(key[0], Vec3::ZERO);
+        assert_eq!(key[63], Vec3::ZERO);
+    }
+
+    #[test]
+    fn fills_light_the_floor_as_point_lights_with_inverse_square_falloff() {
+        let doc = fig02(64, 48, 16);
+        let frame = render_doc(&doc, &opts(0));
+        let camera = render::Camera::new(&doc.camera, 64, 48).unwrap();
+        let mut checked = 0;
+        for (name, from, k, color) in [
+            ("fill1", Vec3::new(-4.5, 3.0, 4.0), 5.0 / std::f32::consts::PI, Vec3::new(1.0, 1.0, 1.1)),
+            ("fill2", Vec3::new(1.5, 1.2, 6.5), 2.5 / std::f32::consts::PI, Vec3::ONE),
+        ] {
+            let fill = layer(&frame, name);
+            for y in 1..47usize {
+                for x in 1..63usize {
+                    let i = y * 64 + x;
+                    // Pixels on the open floor: the pixel and its four
+                    // neighbours saw the floor, so it is not on a silhouette.
+                    if [i, i - 1, i + 1, i - 64, i + 64].iter().any(|&j| frame.id[j] != FLOOR) {
+                        continue;
+                    }
+                    // The analytic value, K cos / d^2 times the albedo,
+                    // averaged over the pixel's 4x4 strata.
+                    let mut expected = Vec3::ZERO;
+                    for sy in 0..4 {
+                        for sx in 0..4 {
+                            let ray = camera.ray(
+                                x as f32 + (sx as f32 + 0.5) / 4.0,
+                                y as f32 + (sy as f32 + 0.5) / 4.0,
+                            );
+                            let t = -ray.origin.y / ray.direction.y;
+                            let d = from - (ray.origin + t * ray.direction);
+                            expected += 0.7 * k * color * (d.normalize().y / d.length_squared()) / 16.0;
+                        }
+                    }
+                    let got = fill[i];
+                    assert!(
+                        (got - expected).abs().max_element() < 0.01 * expected.max_element(),
+                        "{name} at ({x}, {y}): {got} vs {expected}"
+                    );
+                    // The fill's blue tint survives on a grey floor.
+                    assert!((got.z / got.x - color.z / color.x).abs() < 1e-4);
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 500, "only {checked} floor pixels");
+        // fill2 is in front of the wall, so the wall (id 1) is lit by it.
+        let fill2 = layer(&frame, "fill2");
+        assert!(frame.id.iter().zip(fill2).any(|(&id, c)| id == 1.0 && c.x > 0.0));
+    }
+
+    #[test]
+    fn white_kd1_facing_a_unit_light_at_the_canonical_distance_is_one() {
+        let mut light = fig02::light("sun", Vec3::new(0.0, 1.0, 0.0), Vec3::ZERO, 1.0, Vec3::ONE);
+        light.params.placement = Placement::LookAt {
+            from: Vec3::new(0.0, 1.0, 0.0),
+            to: Vec3::ZERO,
+            up: Vec3::Z,
+        };
+        light.params.falloff = 2.0;
+        light.params.falloff_distance = 1.0;
+        let mut plane = fig02::object(
+            "plane",
+            Primitive::Plane { size: 4.0 },
+            Vec3::ZERO,
+            Vec3::ZERO,
+            Vec3::ONE,
+        );
+        plane.material = Some("white".into());
+        let mut white = fig02::material("white", Vec3::ONE);
+        white.ka = 1.0; // the light's ambient scale is 0: no ambient term
+        let doc = Document {
+            render: RenderSettings {
+                width: 4,
+                height: 4,
+                spp: 1,
+                ..RenderSettings::default()
+            },
+            camera: CameraDesc {
+                from: Vec3::new(0.0, 0.5, 0.0),
+                to: Vec3::ZERO,
+                up: Vec3::Z,
+                projection: CameraProjection::Orthographic { height: 1e-3 },
+            },
+            lights: vec![light],
+            objects: vec![plane],
+            materials: vec![white],
+            ..Document::default()
+        };
+        let frame = render_doc(&doc, &opts(1));
+        for p in &frame.beauty {
+            for c in &p[..3] {
+                assert!((c - 1.0).abs() < 1e-3, "{p:?}");
+            }
+            assert_eq!(p[3], 1.0);
+        }
+    }
+}
+
+mod selection {
+    use super::*;
+
+    /// Renders Fig. 2 with `change` applied, at 1 sample per pixel, so each
+    /// pixel is one sample and its `id` says what that sample hit.
+    fn fig02_with(change: impl Fn(&mut Document)) -> Frame {
+        let mut doc = fig02(64, 48, 1);
+        change(&mut doc);
+        render_doc(&doc, &opts(0))
+    }
+
+    fn without_key(doc: &mut Document) {
+        doc.lights.retain(|l| l.name != "key");
+    }
+
+    #[test]
+    fn a_light_excluded_from_an_object_leaves_it_exactly_as_without_the_light() {
+        let all = fig02_with(|_| {});
+        let none = fig02_with(without_key);
+        let excluded = fig02_with(|d| {
+            d.lights.iter_mut().find(|l| l.name == "key").unwrap().exclude = vec!["tor*".into()]
+        });
+        let ignored = fig02_with(|d| {
+            d.objects.iter_mut().find(|o| o.name == "torus").unwrap().ignore_lights =
+                vec!["key".into()]
+        });
+        let mut torus = 0;
+        let mut key_on_torus = 0;
+        let mut key_elsewhere = 0;
+        for i in 0..all.beauty.len() {
+            assert_eq!(all.id[i], none.id[i]);
+            if all.id[i] == TORUS {
+                torus += 1;
+                assert_eq!(excluded.beauty[i], none.beauty[i], "pixel {i}");
+                assert_eq!(ignored.beauty[i], none.beauty[i], "pixel {i}");
+                assert_eq!(layer(&excluded, "key")[i], Vec3::ZERO);
+                key_on_torus += usize::from(all.beauty[i] != none.beauty[i]);
+            } else {
+                assert_eq!(excluded.beauty[i], all.beauty[i], "pixel {i}");
+                key_elsewhere += usize::from(excluded.beauty[i] != none.beauty[i]);
+            }
+        }
+        // The test means something: the torus is in view, the key does
+        // light it normally, and the key still lights the rest.
+        assert!(torus > 20, "torus covers {torus} pixels");
+        assert!(key_on_torus > torus / 2, "{key_on_torus} of {torus}");
+        assert!(key_elsewhere > 100);
+    }
+
+    #[test]
+    fn light_layers_sum_to_the_beauty() {
+        let mut doc = fig02(64, 48, 4);
+        // Specular and fluorescence too, so every term is covered.
+        for m in &mut doc.materials {
+            m.ks = 0.5;
+            m.roughness = 0.1;
+            m.fluorescence = Vec3::new(0.0, 0.2, 0.9);
+        }
+        for l in &mut doc.lights {
+            l.params.ultraviolet = 0.5;
+            l.params.ambient = 0.05;
+        }
+        doc.materials[0].ka = 1.0;
+        let frame = render_doc(&doc, &opts(0));
+        let mut lit = 0;
+        for i in 0..frame.beauty.len() {
+            let sum: Vec3 = frame.lights.iter().map(|l| l.pixels[i]).sum();
+            let b = Vec3::from_slice(&frame.beauty[i][..3]);
+            assert!((sum - b).abs().max_element() <= 1e-5 * b.max_element().max(1.0), "{i}: {sum} vs {b}");
+            lit += usize::from(frame.lights.iter().filter(|l| l.pixels[i] != Vec3::ZERO).count() > 1);
+        }
+        assert!(lit > 1000);
+        assert!(frame.ultraviolet.iter().any(|&u| u > 0.0));
+    }
+}
+
+mod determinism {
+    use super::*;
+
+    fn assert_same(a: &Frame, b: &Frame, offset: (u32, u32), full_width: u32) {
+        let w = b.window;
+        for y in 0..w.height() {
+            for x in 0..w.width() {
+                let i = (y * w.width() + x) as usize;
+                let j = ((y + offset.1) * full_width + x + offset.0) as usize;
+                assert_eq!(a.beauty[j], b.beauty[i], "({x}, {y})");
+                assert_eq!(a.depth[j].to_bits(), b.depth[i].to_bits());
+                assert_eq!(a.normal[j], b.normal[i]);
+                assert_eq!(a.id[j], b.id[i]);
+                for (la, lb) in a.lights.iter().zip(&b.lights) {
+                    assert_eq!(la.pixels[j], lb.pixels[i]);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn same_pixels_at_1_and_2_threads_and_in_a_crop() {
+        let mut doc = fig02(70, 50, 5);
+        doc.render.filter = PixelFilter::Gaussian { radius: 1.0 };
+        let scene = Scene::from_document(&doc).unwrap();
+        let one = render(&scene, &opts(1)).unwrap();
+        let two = render(&scene, &opts(2)).unwrap();
+        assert_eq!(one.stats.threads, 1);
+        assert_eq!(two.stats.threads, 2);
+        assert_same(&one, &two, (0, 0), 70);
+        let crop = Window { x0: 13, y0: 7, x1: 61, y1: 40 };
+        let cropped = render(&scene, &RenderOptions { crop: Some(crop), ..opts(2) }).unwrap();
+        assert_eq!((cropped.width, cropped.height, cropped.window), (70, 50, crop));
+        assert_eq!(cropped.beauty.len(), 48 * 33);
+        assert_same(&one, &cropped, (13, 7), 70);
+    }
+
+    #[test]
+    fn bad_crops_are_errors() {
+        let scene = Scene::from_document(&fig02(32, 24, 1)).unwrap();
+        for crop in [
+            Window { x0: 5, y0: 0, x1: 5, y1: 10 },
+            Window { x0: 0, y0: 0, x1: 33, y1: 10 },
+            Window { x0: 0, y0: 20, x1: 10, y1: 25 },
+        ] {
+            let err = render(&scene, &RenderOptions { crop: Some(crop), ..opts(1) }).unwrap_err();
+            assert!(matches!(err, render::RenderError::Crop { .. }), "{err}");
+        }
+    }
+}
+
+mod output {
+    use super::*;
+    use exr::prelude::*;
+
+    #[test]
+    fn exr_round_trip_with_the_expected_channels_and_windows() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("fig02.exr");
+        let scene = Scene::from_document(&fig02(40, 30, 2)).unwrap();
+        let crop = Window { x0: 5, y0: 4, x1: 37, y1: 22 };
+        let frame = render(&scene, &RenderOptions { crop: Some(crop), ..opts(0) }).unwrap();
+        render::write_exr(&frame, &path).unwrap();
+
+        let image = read()
+            .no_deep_data()
+            .largest_resolution_level()
+            .all_channels()
+            .first_valid_layer()
+            .all_attributes()
+            .from_file(&path)
+            .unwrap();
+        let layer = &image.layer_data;
+        let mut names: Vec<String> =
+            layer.channel_data.list.iter().map(|c| c.name.to_string()).collect();
+        names.sort();
+        let mut expected: Vec<String> = [
+            "A", "B", "G", "R", "N.X", "N.Y", "N.Z", "Z", "id", "ultraviolet",
+            "fill1.R", "fill1.G", "fill1.B", "fill2.R", "fill2.G", "fill2.B",
+            "key.R", "key.G", "key.B",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        expected.sort();
+        assert_eq!(names, expected);
+        assert_eq!(image.attributes.display_window.size, Vec2(40, 30));
+        assert_eq!(image.attributes.display_window.position, Vec2(0, 0));
+        assert_eq!(layer.attributes.layer_position, Vec2(5, 4));
+        assert_eq!(layer.size, Vec2(32, 18));
+
+        let channel = |name: &str| {
+            layer
+                .channel_data
+                .list
+                .iter()
+                .find(|c| c.name.to_string() == name)
+                .unwrap()
+        };
+        let r: Vec<f32> = channel("R").sample_data.values_as_f32().collect();
+        let a: Vec<f32> = channel("A").sample_data.values_as_f32().collect();
+        let z: Vec<f32> = channel("Z").sample_data.values_as_f32().collect();
+        let id: Vec<f32> = channel("id").sample_data.values_as_f32().collect();
+        let key: Vec<f32> = channel("key.G").sample_data.values_as_f32().collect();
+        assert!(matches!(channel("R").sample_data, FlatSamples::F32(_)));
+        assert!(matches!(channel("Z").sample_data, FlatSamples::F32(_)));
+        assert!(matches!(channel("key.G").sample_data, FlatSamples::F16(_)));
+        for i in 0..frame.beauty.len() {
+            assert_eq!(r[i], frame.beauty[i][0]);
+            assert_eq!(a[i], frame.beauty[i][3]);
+            assert_eq!(z[i].to_bits(), frame.depth[i].to_bits());
+            assert_eq!(id[i], frame.id[i]);
+            let k = frame.lights[2].pixels[i].y;
+            assert!((key[i] - k).abs() <= 1e-3 * k.max(1e-2), "{} vs {k}", key[i]);
+        }
+    }
+
+    #[test]
+    fn png_holds_the_crop_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("crop.png");
+        let scene = Scene::from_document(&fig02(40, 30, 1)).unwrap();
+        let crop = Window { x0: 10, y0: 5, x1: 30, y1: 17 };
+        let frame = render(&scene, &RenderOptions { crop: Some(crop), ..opts(0) }).unwrap();
+        render::write_png(&frame, &path).unwrap();
+        let png = image::open(&path).unwrap().to_rgb8();
+        assert_eq!(png.dimensions(), (20, 12));
+        let b = frame.beauty[3 * 20 + 7];
+        let p = png.get_pixel(7, 3);
+        for c in 0..3 {
+            assert_eq!(p[c], render::output::to_srgb8(b[c]));
+        }
+    }
+
+    #[test]
+    fn a_failed_write_leaves_the_earlier_file_intact() {
+        let dir = tempfile::tempdir().unwrap();
+        let scene = Scene::from_document(&fig02(16, 12, 1)).unwrap();
+        let frame = render(&scene, &opts(1)).unwrap();
+        // An earlier image at the path; then a write that cannot complete
+        // (the destination is a directory, so the rename fails after the
+        // temporary file was written).
+        let blocked = dir.path().join("blocked.exr");
+        std::fs::create_dir(&blocked).unwrap();
+        std::fs::write(blocked.join("keep"), b"old").unwrap();
+        let err = render::write_exr(&frame, &blocked).unwrap_err();
+        assert!(matches!(err, render::RenderError::Output { .. }), "{err}");
+        assert!(err.to_string().contains("blocked.exr"), "{err}");
+        assert_eq!(std::fs::read(blocked.join("keep")).unwrap(), b"old");
+        // A folder that does not exist: an error, no panic.
+        let missing = dir.path().join("no/such/dir/x.png");
+        assert!(render::write_png(&frame, &missing).is_err());
+        // No temporary file is left behind.
+        let names: Vec<_> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(names, vec!["blocked.exr".to_string()]);
+        // A successful write replaces an earlier file.
+        let ok = dir.path().join("ok.exr");
+        std::fs::write(&ok, b"old").unwrap();
+        render::write_exr(&frame, &ok).unwrap();
+        assert_ne!(std::fs::read(&ok).unwrap(), b"old");
+    }
+}
+
+mod errors {
+    use super::*;
+    use render::RenderError;
+
+    fn err(change: impl Fn(&mut Document)) -> RenderError {
+        let mut doc = fig02(32, 24, 1);
+        doc.path = Some("scene.rig".into());
+        change(&mut doc);
+        match Scene::from_document(&doc) {
+            Ok(scene) => render(&scene, &opts(1)).err().expect("an error"),
+            Err(e) => e,
+        }
+    }
+
+    #[test]
+    fn bad_input_is_an_error_naming_the_file_and_key() {
+        let cases: Vec<(RenderError, &[&str])> = vec![
+            (
+                err(|d| d.objects[2].geometry = Geometry::Mesh("missing/cyl.obj".into())),
+                &["scene.rig", "cylinder", "mesh", "missing/cyl.obj"],
+            ),
+            (err(|d| d.objects[3].material = Some("steel".into())), &["scene.rig", "cube", "material", "steel"]),
+            (err(|d| d.render.width = 0), &["scene.rig", "render.width", "no pixels"]),
+            (err(|d| d.render.height = 20_000), &["render.width/height", "16384"]),
+            (
+                err(|d| {
+                    d.render.width = 16_000;
+                    d.render.height = 16_000;
+                }),
+                &["pixels in all"],
+            ),
+            (err(|d| d.render.spp = 0), &["render.spp"]),
+            (err(|d| d.objects[4].transform.scale = Vec3::new(1.0, 0.0, 1.0)), &["torus", "singular"]),
+            (err(|d| d.lights[0].name = "Z".into()), &["name = \"Z\"", "reserved"]),
+            (err(|d| d.lights[1].name = "fill1".into()), &["fill1", "two lights"]),
+            (err(|d| d.camera.to = d.camera.from), &["[camera]"]),
+        ];
+        for (e, words) in cases {
+            let text = e.to_string();
+            for w in words {
+                assert!(text.contains(w), "`{text}` lacks `{w}`");
+            }
+        }
+    }
+}

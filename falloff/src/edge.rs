@@ -47,12 +47,20 @@ impl EdgeCurve {
     }
 
     /// The curve on the unit interval: `t` is clamped to [0, 1] and the
-    /// result is in [0, 1], 0 at `t = 0` and 1 at `t = 1`, non-decreasing.
-    /// A NaN `t` gives NaN.
+    /// result is in [0, 1], exactly 0 at `t = 0` and exactly 1 at `t = 1`,
+    /// non-decreasing, and symmetric (`unit(1 - t) = 1 - unit(t)`, to within
+    /// rounding). A NaN `t` gives NaN. Never panics.
     #[inline]
     #[must_use]
     pub fn unit(self, t: f32) -> f32 {
-        let t = t.clamp(0.0, 1.0);
+        // NaN survives the clamp and the polynomial.
+        self.unit64(f64::from(t.clamp(0.0, 1.0))) as f32
+    }
+
+    /// The polynomial on an already clamped `t`, in `f64`, so that rounding
+    /// cannot make the `f32` result step backwards.
+    #[inline]
+    fn unit64(self, t: f64) -> f64 {
         match self {
             EdgeCurve::Smoothstep => t * t * (3.0 - 2.0 * t),
             EdgeCurve::Linear => t,
@@ -62,11 +70,22 @@ impl EdgeCurve {
 
     /// A soft step from `a` to `b`: 0 for `x <= a`, 1 for `x >= b`, the
     /// curve between (RenderMan's `smoothstep(a, b, x)` for
-    /// [`EdgeCurve::Smoothstep`]).
+    /// [`EdgeCurve::Smoothstep`]). Units are whatever `x` is measured in.
     ///
-    /// `a == b` (an edge of width zero, including both infinite) is a hard
-    /// step: 0 for `x < a`, 1 for `x >= a`. `a > b` is treated as a hard
-    /// step at `a`. Units are whatever `x` is measured in.
+    /// The result is in [0, 1] and non-decreasing in `x` for every non-NaN
+    /// `a`, `b` and `x`, infinite ones included:
+    ///
+    /// - `a == b` (an edge of width zero) is a hard step: 0 for `x < a`, 1
+    ///   for `x >= a`. `a > b` is a hard step at `a`.
+    /// - The ramp's position is computed in `f64`, so huge finite edges
+    ///   (`b - a` beyond `f32::MAX`) do not overflow.
+    /// - An infinite end of a ramp counts as `±f32::MAX`: `step(-inf, b, x)`
+    ///   is 1 (to within rounding) for ordinary finite `x`, and
+    ///   `step(a, +inf, x)` is 0 for ordinary finite `x`; no `inf - inf` NaN.
+    /// - A NaN `x` gives NaN; a NaN `a` or `b` gives NaN or a value in
+    ///   [0, 1].
+    ///
+    /// Never panics.
     #[inline]
     #[must_use]
     pub fn step(self, a: f32, b: f32, x: f32) -> f32 {
@@ -75,11 +94,20 @@ impl EdgeCurve {
         } else if x >= b {
             1.0
         } else if b > a {
-            // a <= x < b, so the quotient is in [0, 1) and finite.
-            self.unit((x - a) / (b - a))
+            // a <= x < b (or x is NaN), so the quotient is in [0, 1). f64
+            // keeps b - a finite for finite ends; infinite ends are clamped
+            // to the largest finite f32 so that no inf - inf appears.
+            // (`if` rather than `max`, which would swallow a NaN x.)
+            let lo = f64::from(f32::MIN);
+            let hi = f64::from(f32::MAX);
+            let up = |v: f32| if f64::from(v) < lo { lo } else { f64::from(v) };
+            let (a, x) = (up(a), up(x));
+            let b = if f64::from(b) > hi { hi } else { f64::from(b) };
+            self.unit64(((x - a) / (b - a)).clamp(0.0, 1.0)) as f32
         } else {
-            // a > b and x >= a: treated as a hard step at a.
-            1.0
+            // Only reached when x, a or b is NaN: every other case was
+            // decided above.
+            f32::NAN
         }
     }
 }

@@ -1,1 +1,0 @@
-//! The `.rig` file format (being written).

@@ -1,0 +1,613 @@
+//! The table registry and a small reader that takes a table's keys one at
+//! a time, checking each value's type and range, and remembers which keys
+//! it took, so that nothing in the file is silently ignored.
+
+use super::error::{Error, ErrorKind};
+use super::load::RawTable;
+use super::node::{FileId, Node, NodeKind, Sources};
+use super::tables;
+use glam::{Vec2, Vec3};
+use std::fmt::Write as _;
+use std::ops::Range;
+
+/// Whether a table appears once (`[render]`) or as a list of named tables
+/// (`[[light]]`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Arity {
+    /// `[name]`, at most once per document (merged key by key).
+    Single,
+    /// `[[name]]`, each with a `name` key (merged by name).
+    Named,
+}
+
+/// What the loader and reader need to know about one kind of table.
+#[derive(Debug)]
+pub(crate) struct TableSpec {
+    /// The TOML key: `render`, `light`, ...
+    pub name: &'static str,
+    /// Single or named.
+    pub arity: Arity,
+    /// Every key the table accepts (for unknown-key errors and their
+    /// suggestions), `name` included for named tables.
+    pub keys: &'static [&'static str],
+    /// The keys of earlier layers that a key set in a later layer removes
+    /// when tables merge (`angle` removes `width` and `height`, ...).
+    pub supersedes: fn(key: &str, value: &Node) -> &'static [&'static str],
+}
+
+/// Nothing is superseded but the key itself.
+pub(crate) fn supersedes_nothing(_key: &str, _value: &Node) -> &'static [&'static str] {
+    &[]
+}
+
+/// Every kind of table, in the order the document is assembled. Adding a
+/// table: a module in `tables/` with a `SPEC` and a reader, a line here,
+/// and a line in `build` (`rig/mod.rs`).
+pub(crate) static TABLES: &[TableSpec] = &[
+    tables::render::SPEC,
+    tables::camera::SPEC,
+    tables::material::SPEC,
+    tables::object::SPEC,
+    tables::blocker::SPEC,
+    tables::light::SPEC,
+];
+
+/// The candidate closest to `word` when it is close enough to be a likely
+/// typo (Jaro-Winkler similarity >= 0.8, or equal ignoring case).
+pub(crate) fn closest<'k>(
+    word: &str,
+    candidates: impl IntoIterator<Item = &'k str>,
+) -> Option<&'k str> {
+    let lower = word.to_lowercase();
+    let mut best: Option<(&str, f64)> = None;
+    for c in candidates {
+        let score = if c.eq_ignore_ascii_case(word) {
+            2.0
+        } else {
+            strsim::jaro_winkler(&lower, c)
+        };
+        if best.is_none_or(|(_, s)| score > s) {
+            best = Some((c, score));
+        }
+    }
+    best.filter(|&(_, s)| s >= 0.8).map(|(c, _)| c)
+}
+
+/// The tables (as `[render]`, `[[blocker]]`) other than `except` that
+/// accept `key`, joined with "or"; `None` when there are none.
+pub(crate) fn elsewhere_except(key: &str, except: Option<&str>) -> Option<String> {
+    let found: Vec<String> = TABLES
+        .iter()
+        .filter(|s| Some(s.name) != except && key != "name" && s.keys.contains(&key))
+        .map(table_label)
+        .collect();
+    (!found.is_empty()).then(|| found.join(" or "))
+}
+
+/// [`elsewhere_except`] over every table.
+pub(crate) fn elsewhere(key: &str) -> Option<String> {
+    elsewhere_except(key, None)
+}
+
+fn table_label(spec: &TableSpec) -> String {
+    match spec.arity {
+        Arity::Single => format!("[{}]", spec.name),
+        Arity::Named => format!("[[{}]]", spec.name),
+    }
+}
+
+/// The allowed range of a number.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Bounds {
+    lo: f64,
+    lo_open: bool,
+    hi: f64,
+    hi_open: bool,
+    unit: &'static str,
+}
+
+impl Bounds {
+    /// Any finite number.
+    pub const ANY: Bounds = Bounds::new(f64::NEG_INFINITY, false, f64::INFINITY, false);
+    /// `>= 0`.
+    pub const NON_NEG: Bounds = Bounds::new(0.0, false, f64::INFINITY, false);
+    /// `> 0`.
+    pub const POSITIVE: Bounds = Bounds::new(0.0, true, f64::INFINITY, false);
+    /// `[0, 1]`.
+    pub const UNIT: Bounds = Bounds::new(0.0, false, 1.0, false);
+
+    /// From `lo` to `hi`, each end open (excluded) or closed.
+    pub const fn new(lo: f64, lo_open: bool, hi: f64, hi_open: bool) -> Self {
+        Self {
+            lo,
+            lo_open,
+            hi,
+            hi_open,
+            unit: "",
+        }
+    }
+
+    /// The same range, described with a unit ("degrees").
+    pub const fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = unit;
+        self
+    }
+
+    fn contains(&self, x: f64) -> bool {
+        let above = if self.lo_open {
+            x > self.lo
+        } else {
+            x >= self.lo
+        };
+        let below = if self.hi_open {
+            x < self.hi
+        } else {
+            x <= self.hi
+        };
+        above && below
+    }
+
+    fn describe(&self) -> String {
+        let mut s = if self.hi == f64::INFINITY {
+            format!("{} {}", if self.lo_open { ">" } else { ">=" }, self.lo)
+        } else if self.lo == f64::NEG_INFINITY {
+            format!("{} {}", if self.hi_open { "<" } else { "<=" }, self.hi)
+        } else {
+            format!(
+                "in {}{}, {}{}",
+                if self.lo_open { "(" } else { "[" },
+                self.lo,
+                self.hi,
+                if self.hi_open { ")" } else { "]" }
+            )
+        };
+        if !self.unit.is_empty() {
+            let _ = write!(s, " {}", self.unit);
+        }
+        s
+    }
+}
+
+fn show_number(x: f64) -> String {
+    if x.is_nan() {
+        "nan".to_owned()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf" } else { "-inf" }.to_owned()
+    } else {
+        x.to_string()
+    }
+}
+
+/// One value of a table, with where it is and how to name it in errors.
+#[derive(Clone)]
+pub(crate) struct Val<'a> {
+    sources: &'a Sources,
+    /// The value.
+    pub node: &'a Node,
+    /// The file it is in.
+    pub file: FileId,
+    /// Its key path, e.g. `[[light]] "key" → color[1]`.
+    pub path: String,
+    /// The span of the key it belongs to (for "this key conflicts").
+    pub key_span: Range<usize>,
+}
+
+impl<'a> Val<'a> {
+    /// An error pointing at the value.
+    pub fn error(&self, kind: ErrorKind, message: impl Into<String>) -> Error {
+        self.sources.error(
+            kind,
+            self.file,
+            self.node.span.clone(),
+            self.path.clone(),
+            message,
+        )
+    }
+
+    /// An error pointing at the key.
+    pub fn key_error(&self, kind: ErrorKind, message: impl Into<String>) -> Error {
+        self.sources.error(
+            kind,
+            self.file,
+            self.key_span.clone(),
+            self.path.clone(),
+            message,
+        )
+    }
+
+    fn wrong_type(&self, expected: &str) -> Error {
+        self.error(
+            ErrorKind::WrongType,
+            format!("expected {expected}, got {}", self.node.kind.type_name()),
+        )
+    }
+
+    fn child(&self, i: usize, node: &'a Node) -> Val<'a> {
+        Val {
+            sources: self.sources,
+            node,
+            file: self.file,
+            path: format!("{}[{i}]", self.path),
+            key_span: self.key_span.clone(),
+        }
+    }
+
+    /// A finite number (an integer or a float).
+    pub fn number(&self) -> Result<f64, Error> {
+        let x = match &self.node.kind {
+            NodeKind::Int(Some(i)) => *i as f64,
+            NodeKind::Int(None) => {
+                return Err(self.error(ErrorKind::OutOfRange, "integer too large"));
+            }
+            NodeKind::Float(x) => *x,
+            _ => return Err(self.wrong_type("a number")),
+        };
+        if !x.is_finite() {
+            return Err(self.error(
+                ErrorKind::OutOfRange,
+                format!("expected a finite number, got {}", show_number(x)),
+            ));
+        }
+        Ok(x)
+    }
+
+    /// A finite number within `bounds`, as an `f32`.
+    pub fn f32(&self, bounds: Bounds) -> Result<f32, Error> {
+        let x = self.number()?;
+        let y = x as f32;
+        if !y.is_finite() {
+            return Err(self.error(
+                ErrorKind::OutOfRange,
+                format!("{x} is too large for a 32-bit float"),
+            ));
+        }
+        if !bounds.contains(f64::from(y)) {
+            return Err(self.error(
+                ErrorKind::OutOfRange,
+                format!("must be {}, got {}", bounds.describe(), show_number(x)),
+            ));
+        }
+        Ok(y)
+    }
+
+    /// An integer in `lo..=hi`.
+    pub fn int(&self, lo: i64, hi: i64) -> Result<i64, Error> {
+        let i = match &self.node.kind {
+            NodeKind::Int(Some(i)) => *i,
+            NodeKind::Int(None) => {
+                return Err(self.error(ErrorKind::OutOfRange, "integer too large"));
+            }
+            _ => return Err(self.wrong_type("an integer")),
+        };
+        if i < lo || i > hi {
+            let range = if hi == i64::MAX {
+                format!(">= {lo}")
+            } else {
+                format!("in {lo}..={hi}")
+            };
+            return Err(self.error(ErrorKind::OutOfRange, format!("must be {range}, got {i}")));
+        }
+        Ok(i)
+    }
+
+    /// A boolean.
+    pub fn bool(&self) -> Result<bool, Error> {
+        match &self.node.kind {
+            NodeKind::Bool(b) => Ok(*b),
+            _ => Err(self.wrong_type("true or false")),
+        }
+    }
+
+    /// A string.
+    pub fn str(&self) -> Result<&'a str, Error> {
+        match &self.node.kind {
+            NodeKind::Str(s) => Ok(s),
+            _ => Err(self.wrong_type("a string")),
+        }
+    }
+
+    /// One of the allowed words.
+    pub fn word<T: Copy>(&self, choices: &[(&'static str, T)]) -> Result<T, Error> {
+        let s = self.str()?;
+        if let Some(&(_, t)) = choices.iter().find(|(w, _)| *w == s) {
+            return Ok(t);
+        }
+        let list: Vec<String> = choices.iter().map(|(w, _)| format!("{w:?}")).collect();
+        let help =
+            closest(s, choices.iter().map(|(w, _)| *w)).map(|w| format!("did you mean {w:?}?"));
+        Err(self
+            .error(
+                ErrorKind::InvalidValue,
+                format!("expected one of {}, got {s:?}", list.join(", ")),
+            )
+            .with_help_opt(help))
+    }
+
+    /// An array of exactly `n` elements (`what` names it in errors: "3
+    /// numbers [x, y, z]").
+    pub fn array(&self, n: usize, what: &str) -> Result<Vec<Val<'a>>, Error> {
+        let NodeKind::Array(items) = &self.node.kind else {
+            return Err(self.wrong_type(&format!("an array of {what}")));
+        };
+        if items.len() != n {
+            return Err(self.error(
+                ErrorKind::WrongType,
+                format!("expected an array of {what}, got {} elements", items.len()),
+            ));
+        }
+        Ok(self.elements(items))
+    }
+
+    fn elements(&self, items: &'a [Node]) -> Vec<Val<'a>> {
+        items
+            .iter()
+            .enumerate()
+            .map(|(i, n)| self.child(i, n))
+            .collect()
+    }
+
+    /// `[x, y, z]`, each finite and within `bounds`.
+    pub fn vec3(&self, bounds: Bounds) -> Result<Vec3, Error> {
+        let v = self.array(3, "3 numbers [x, y, z]")?;
+        Ok(Vec3::new(
+            v[0].f32(bounds)?,
+            v[1].f32(bounds)?,
+            v[2].f32(bounds)?,
+        ))
+    }
+
+    /// `[r, g, b]`, each finite and >= 0.
+    pub fn color(&self) -> Result<Vec3, Error> {
+        let v = self.array(3, "3 numbers [r, g, b]")?;
+        let b = Bounds::NON_NEG;
+        Ok(Vec3::new(v[0].f32(b)?, v[1].f32(b)?, v[2].f32(b)?))
+    }
+
+    /// `[x, y]`, each finite and within `bounds`.
+    pub fn vec2(&self, bounds: Bounds) -> Result<Vec2, Error> {
+        let v = self.array(2, "2 numbers [x, y]")?;
+        Ok(Vec2::new(v[0].f32(bounds)?, v[1].f32(bounds)?))
+    }
+
+    /// A non-zero `[x, y, z]` (a direction or normal).
+    pub fn direction(&self) -> Result<Vec3, Error> {
+        let v = self.vec3(Bounds::ANY)?;
+        if v.try_normalize().is_none() {
+            return Err(self.error(ErrorKind::Degenerate, "the direction is zero"));
+        }
+        Ok(v)
+    }
+
+    /// A number (used on all three axes) or `[x, y, z]`, within `bounds`.
+    pub fn scalar_or_vec3(&self, bounds: Bounds) -> Result<Vec3, Error> {
+        match &self.node.kind {
+            NodeKind::Array(_) => self.vec3(bounds),
+            NodeKind::Int(_) | NodeKind::Float(_) => Ok(Vec3::splat(self.f32(bounds)?)),
+            _ => Err(self.wrong_type("a number or an array of 3 numbers [x, y, z]")),
+        }
+    }
+
+    /// A string, or an array of strings: each with its value (for errors).
+    pub fn strings(&self) -> Result<Vec<(&'a str, Val<'a>)>, Error> {
+        let items = match &self.node.kind {
+            NodeKind::Str(s) => return Ok(vec![(s.as_str(), self.clone())]),
+            NodeKind::Array(items) => self.elements(items),
+            _ => return Err(self.wrong_type("a string or an array of strings")),
+        };
+        items
+            .into_iter()
+            .map(|v| Ok((v.str()?, v)))
+            .collect::<Result<Vec<_>, Error>>()
+    }
+
+    /// Like [`Val::strings`], each a valid glob pattern (`*`, `?`, `[...]`).
+    pub fn globs(&self) -> Result<Vec<String>, Error> {
+        self.strings()?
+            .into_iter()
+            .map(|(s, v)| match glob::Pattern::new(s) {
+                Ok(_) => Ok(s.to_owned()),
+                Err(e) => Err(v.error(
+                    ErrorKind::InvalidValue,
+                    format!("bad glob pattern {s:?}: {}", e.msg),
+                )),
+            })
+            .collect()
+    }
+}
+
+/// Reads the keys of one merged table. Creating it checks for unknown
+/// keys; [`TableReader::finish`] checks that every key present was used.
+pub(crate) struct TableReader<'a> {
+    sources: &'a Sources,
+    table: &'a RawTable,
+    label: String,
+    used: Vec<bool>,
+}
+
+impl<'a> TableReader<'a> {
+    /// A reader over `table`; fails on the first key its kind does not
+    /// accept, with a did-you-mean.
+    pub fn new(sources: &'a Sources, table: &'a RawTable) -> Result<Self, Error> {
+        let spec = table.spec;
+        let label = match &table.name {
+            Some(name) => format!("{} {name:?}", table_label(spec)),
+            None => table_label(spec),
+        };
+        let used = table.entries.iter().map(|e| e.key.name == "name").collect();
+        let reader = Self {
+            sources,
+            table,
+            label,
+            used,
+        };
+        if let Some(e) = table
+            .entries
+            .iter()
+            .find(|e| !spec.keys.contains(&e.key.name.as_str()))
+        {
+            let key = &e.key.name;
+            let help = match closest(key, spec.keys.iter().copied()) {
+                Some(best) => Some(format!("did you mean `{best}`?")),
+                None => elsewhere_except(key, Some(spec.name)).map(|tables| {
+                    format!("`{key}` is a key of {tables}, not of {}", table_label(spec))
+                }),
+            };
+            return Err(sources
+                .error(
+                    ErrorKind::UnknownKey,
+                    e.file,
+                    e.key.span.clone(),
+                    format!("{} → {key}", reader.label),
+                    format!("unknown key `{key}` in {}", table_label(spec)),
+                )
+                .with_help_opt(help));
+        }
+        Ok(reader)
+    }
+
+    /// The name of a named table (empty for a single table).
+    pub fn name(&self) -> &'a str {
+        self.table.name.as_deref().unwrap_or("")
+    }
+
+    /// The folder relative paths of the file that set `key` resolve
+    /// against.
+    pub fn folder_of(&self, v: &Val<'_>) -> std::path::PathBuf {
+        self.sources.folder(v.file)
+    }
+
+    fn index(&self, key: &str) -> Option<usize> {
+        // The last one wins, though merging leaves at most one per key.
+        self.table.entries.iter().rposition(|e| e.key.name == key)
+    }
+
+    /// Whether the table sets `key`.
+    pub fn has(&self, key: &str) -> bool {
+        self.index(key).is_some()
+    }
+
+    /// The value of `key` without marking it used.
+    pub fn peek(&self, key: &str) -> Option<Val<'a>> {
+        let i = self.index(key)?;
+        let e = &self.table.entries[i];
+        Some(Val {
+            sources: self.sources,
+            node: &e.value,
+            file: e.file,
+            path: format!("{} → {key}", self.label),
+            key_span: e.key.span.clone(),
+        })
+    }
+
+    /// The value of `key`, marking it used.
+    pub fn take(&mut self, key: &str) -> Option<Val<'a>> {
+        let v = self.peek(key)?;
+        for (used, e) in self.used.iter_mut().zip(&self.table.entries) {
+            if e.key.name == key {
+                *used = true;
+            }
+        }
+        Some(v)
+    }
+
+    /// An error pointing at the table's header.
+    pub fn header_error(&self, kind: ErrorKind, message: impl Into<String>) -> Error {
+        self.sources.error(
+            kind,
+            self.table.file,
+            self.table.header.clone(),
+            self.label.clone(),
+            message,
+        )
+    }
+
+    /// A `MissingKey` error at the header.
+    pub fn missing(&self, key: &str, what: &str) -> Error {
+        self.header_error(ErrorKind::MissingKey, format!("missing `{key}` ({what})"))
+            .with_help(format!("add `{key} = ...` to this table"))
+    }
+
+    /// A `Conflict` error at `key` (which must be present), saying that it
+    /// cannot be used with `other`.
+    pub fn conflict(&self, key: &str, other: &str, why: &str) -> Error {
+        let message = format!("`{key}` cannot be used with `{other}`: {why}");
+        match self.peek(key) {
+            Some(v) => v.key_error(ErrorKind::Conflict, message),
+            None => self.header_error(ErrorKind::Conflict, message),
+        }
+    }
+
+    /// Fails on a key that is present but was not used (a key of this
+    /// table that does not apply in this case).
+    pub fn finish(self) -> Result<(), Error> {
+        match self.used.iter().position(|u| !u) {
+            None => Ok(()),
+            Some(i) => {
+                let e = &self.table.entries[i];
+                Err(self.sources.error(
+                    ErrorKind::Conflict,
+                    e.file,
+                    e.key.span.clone(),
+                    format!("{} → {}", self.label, e.key.name),
+                    format!("`{}` has no effect here", e.key.name),
+                ))
+            }
+        }
+    }
+
+    /// `key` as an `f32` within `bounds`, if present.
+    pub fn f32(&mut self, key: &str, bounds: Bounds) -> Result<Option<f32>, Error> {
+        self.take(key).map(|v| v.f32(bounds)).transpose()
+    }
+
+    /// `key` as an `f32` within `bounds`, or `default`.
+    pub fn f32_or(&mut self, key: &str, bounds: Bounds, default: f32) -> Result<f32, Error> {
+        Ok(self.f32(key, bounds)?.unwrap_or(default))
+    }
+
+    /// `key` as `[x, y, z]` within `bounds`, if present.
+    pub fn vec3(&mut self, key: &str, bounds: Bounds) -> Result<Option<Vec3>, Error> {
+        self.take(key).map(|v| v.vec3(bounds)).transpose()
+    }
+
+    /// `key` as a color `[r, g, b]` (each >= 0), or `default`.
+    pub fn color_or(&mut self, key: &str, default: Vec3) -> Result<Vec3, Error> {
+        Ok(self
+            .take(key)
+            .map(|v| v.color())
+            .transpose()?
+            .unwrap_or(default))
+    }
+
+    /// `key` as a non-zero direction, if present.
+    pub fn direction(&mut self, key: &str) -> Result<Option<Vec3>, Error> {
+        self.take(key).map(|v| v.direction()).transpose()
+    }
+
+    /// `key` as a boolean, or `default`.
+    pub fn bool_or(&mut self, key: &str, default: bool) -> Result<bool, Error> {
+        Ok(self
+            .take(key)
+            .map(|v| v.bool())
+            .transpose()?
+            .unwrap_or(default))
+    }
+
+    /// `key` as one of the allowed words, if present.
+    pub fn word<T: Copy>(
+        &mut self,
+        key: &str,
+        choices: &[(&'static str, T)],
+    ) -> Result<Option<T>, Error> {
+        self.take(key).map(|v| v.word(choices)).transpose()
+    }
+
+    /// `key` as a list of glob patterns (one string or an array), or
+    /// `default`.
+    pub fn globs_or(&mut self, key: &str, default: &[&str]) -> Result<Vec<String>, Error> {
+        match self.take(key) {
+            Some(v) => v.globs(),
+            None => Ok(default.iter().map(|s| (*s).to_owned()).collect()),
+        }
+    }
+}

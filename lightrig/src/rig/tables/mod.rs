@@ -1,0 +1,77 @@
+//! One reader per kind of table. Each module has a `SPEC` (its name,
+//! arity, keys and merge rule, see [`super::reader::TableSpec`]) and a
+//! `read` function that takes the keys one at a time.
+
+pub(crate) mod blocker;
+pub(crate) mod camera;
+pub(crate) mod light;
+pub(crate) mod material;
+pub(crate) mod object;
+pub(crate) mod render;
+
+use super::error::{Error, ErrorKind};
+use super::reader::{Bounds, TableReader};
+use crate::params::{EdgeCurve, SideEdges};
+use glam::Vec3;
+
+/// The edge curves as spelled in files.
+pub(crate) const EDGE_CURVES: [(&str, EdgeCurve); 3] = [
+    (EdgeCurve::Smoothstep.name(), EdgeCurve::Smoothstep),
+    (EdgeCurve::Linear.name(), EdgeCurve::Linear),
+    (EdgeCurve::Smootherstep.name(), EdgeCurve::Smootherstep),
+];
+
+/// Reads `width_edge`/`height_edge` (both sides of each axis, default
+/// `default`) and the per-side overrides `left_edge`, `right_edge`,
+/// `top_edge`, `bottom_edge`; every one >= 0.
+pub(crate) fn read_edges(r: &mut TableReader<'_>, default: f32) -> Result<SideEdges, Error> {
+    let b = Bounds::NON_NEG;
+    let width_edge = r.f32_or("width_edge", b, default)?;
+    let height_edge = r.f32_or("height_edge", b, default)?;
+    let mut edges = SideEdges::symmetric(width_edge, height_edge);
+    if let Some(x) = r.f32("left_edge", b)? {
+        edges.left = x;
+    }
+    if let Some(x) = r.f32("right_edge", b)? {
+        edges.right = x;
+    }
+    if let Some(x) = r.f32("top_edge", b)? {
+        edges.top = x;
+    }
+    if let Some(x) = r.f32("bottom_edge", b)? {
+        edges.bottom = x;
+    }
+    Ok(edges)
+}
+
+/// Whether two directions are (nearly) parallel, or either is zero: they
+/// define no roll. The tolerance is about 0.006 degrees.
+pub(crate) fn parallel(a: Vec3, b: Vec3) -> bool {
+    match (a.try_normalize(), b.try_normalize()) {
+        (Some(a), Some(b)) => a.cross(b).length() < 1e-4,
+        _ => true,
+    }
+}
+
+/// The default roll reference for an axis: +Y, or −Z when the axis is
+/// (nearly) vertical.
+pub(crate) fn default_up(axis: Vec3) -> Vec3 {
+    if parallel(axis, Vec3::Y) {
+        Vec3::NEG_Z
+    } else {
+        Vec3::Y
+    }
+}
+
+/// An error at the first of `keys` the table sets, or at its header.
+pub(crate) fn error_at_first(
+    r: &TableReader<'_>,
+    keys: &[&str],
+    kind: ErrorKind,
+    message: String,
+) -> Error {
+    match keys.iter().find_map(|k| r.peek(k)) {
+        Some(v) => v.error(kind, message),
+        None => r.header_error(kind, message),
+    }
+}

@@ -19,8 +19,9 @@ use std::f32::consts::FRAC_PI_2;
 ///   dropoff: exactly 1 for every input, at and beyond the edge too.
 ///
 /// The result is in [0, 1]: exactly 1 on the axis, non-increasing in
-/// `|theta|`, and for `n > 0` exactly 0 at and beyond the edge. A NaN
-/// `theta` gives NaN when `n > 0`. Never panics. See also [`beam_ratio`].
+/// `|theta|`, and for `n > 0` exactly 0 at and beyond the edge (an infinite
+/// `theta` is beyond every edge, an infinite one included). A NaN `theta`
+/// gives NaN when `n > 0`. Never panics. See also [`beam_ratio`].
 #[inline]
 #[must_use]
 pub fn beam(theta: f32, theta_edge: f32, n: f32) -> f32 {
@@ -35,6 +36,10 @@ pub fn beam(theta: f32, theta_edge: f32, n: f32) -> f32 {
         } else {
             0.0
         };
+    }
+    if theta.is_infinite() {
+        // Beyond any edge, an infinite one too (no inf / inf NaN).
+        return 0.0;
     }
     beam_ratio(theta / theta_edge, n)
 }
@@ -110,6 +115,8 @@ mod tests {
             assert_eq!(beam(0.3, 0.3, n), 0.0);
             assert_eq!(beam(1.0, 0.3, n), 0.0);
             assert_eq!(beam(f32::INFINITY, 0.3, n), 0.0);
+            assert_eq!(beam(f32::INFINITY, f32::INFINITY, n), 0.0);
+            assert_eq!(beam(1.0, f32::INFINITY, n), 1.0);
             assert_eq!(beam_ratio(1.0, n), 0.0);
             // Just inside the edge, 1 − r = 2^-24: sin(π/2 · 2^-24)^n,
             // accurate (not the cosine's rounding noise, not negative).

@@ -11,13 +11,13 @@
 //! clamp to a maximum intensity.
 //!
 //! The key design decision is that every function is total: parameters are
-//! checked once, by the constructors, which return [`Error`]; evaluation
-//! never panics, never returns NaN or infinity for non-NaN input (except
-//! where a documented slope is truly infinite), and treats each degenerate
-//! parameter (an edge of width 0, no cuton, `M <= K`, `α = 0`, `n = 0`) as
-//! the limit of the general formula, so nothing jumps when a lighting
-//! artist drags a value to its end. Evaluation is in `f32` for speed, with
-//! `f64` inside where the formulas lose precision.
+//! checked once, by the constructors, which return [`Error`]; nothing in
+//! the crate panics; evaluation never returns NaN or infinity for non-NaN
+//! input (except where a documented slope is truly infinite); and each
+//! degenerate parameter (an edge of width 0, no cuton, `M <= K`, `α = 0`,
+//! `n = 0`) is the limit of the general formula, so nothing jumps when a
+//! lighting artist drags a value to its end. Evaluation is in `f32` for
+//! speed, with `f64` inside where the formulas lose precision.
 //!
 //! # Conventions
 //!

@@ -435,7 +435,7 @@ mod beam {
         #[test]
         fn in_unit_range(theta in not_nan(), edge in not_nan(), n in finite()) {
             let v = beam(theta, edge, n);
-            prop_assert!((0.0..=1.0).contains(&v) || (theta.is_infinite() && edge.is_infinite()), "{v}");
+            prop_assert!((0.0..=1.0).contains(&v), "beam({theta}, {edge}, {n}) = {v}");
         }
 
         #[test]

@@ -158,6 +158,25 @@ pub fn run(args: RenderArgs) -> miette::Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::Path;
+
+    fn fig02() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/fig02.rig")
+    }
+
+    fn args(scene: PathBuf, output: PathBuf) -> RenderArgs {
+        RenderArgs {
+            scene,
+            output,
+            png: None,
+            width: Some(32),
+            height: Some(24),
+            spp: Some(1),
+            threads: 1,
+            crop: None,
+            quiet: true,
+        }
+    }
 
     #[test]
     fn crop_parsing() {
@@ -168,5 +187,52 @@ mod tests {
         assert!(parse_crop("5,5,5,9").is_err());
         assert!(parse_crop("1,2,3").is_err());
         assert!(parse_crop("a,b,c,d").is_err());
+    }
+
+    #[test]
+    fn renders_the_shipped_example_with_overrides_and_a_cropped_png() {
+        let dir = tempfile::tempdir().unwrap();
+        let exr = dir.path().join("fig02.exr");
+        let png = dir.path().join("fig02.png");
+        let mut a = args(fig02(), exr.clone());
+        a.png = Some(png.clone());
+        a.crop = Some(Window { x0: 4, y0: 2, x1: 20, y1: 12 });
+        run(a).unwrap();
+        assert!(std::fs::metadata(&exr).unwrap().len() > 0);
+        let header = std::fs::read(&png).unwrap();
+        // PNG signature, then IHDR: width 16, height 10.
+        assert_eq!(&header[..8], b"\x89PNG\r\n\x1a\n");
+        assert_eq!(u32::from_be_bytes(header[16..20].try_into().unwrap()), 16);
+        assert_eq!(u32::from_be_bytes(header[20..24].try_into().unwrap()), 10);
+    }
+
+    #[test]
+    fn errors_name_the_problem_and_leave_earlier_files_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        let exr = dir.path().join("old.exr");
+        std::fs::write(&exr, b"old").unwrap();
+
+        let mut a = args(fig02(), exr.clone());
+        a.crop = Some(Window { x0: 0, y0: 0, x1: 64, y1: 8 });
+        let e = format!("{:?}", run(a).unwrap_err());
+        assert!(e.contains("crop") && e.contains("leaves the image"), "{e}");
+
+        let mut a = args(fig02(), exr.clone());
+        a.width = Some(0);
+        let e = format!("{:?}", run(a).unwrap_err());
+        assert!(e.contains("render.width"), "{e}");
+
+        let e = format!("{:?}", run(args(fig02(), dir.path().join("no/dir/x.exr"))).unwrap_err());
+        assert!(e.contains("no/dir/x.exr"), "{e}");
+
+        let e = format!("{:?}", run(args(dir.path().join("nope.rig"), exr.clone())).unwrap_err());
+        assert!(e.contains("nope.rig"), "{e}");
+
+        let bad = dir.path().join("bad.rig");
+        std::fs::write(&bad, "[render]\nwidht = 3\n").unwrap();
+        let e = format!("{:?}", run(args(bad, exr.clone())).unwrap_err());
+        assert!(e.contains("widht") || e.contains("width"), "{e}");
+
+        assert_eq!(std::fs::read(&exr).unwrap(), b"old");
     }
 }

@@ -524,3 +524,33 @@ mod errors {
         }
     }
 }
+
+mod shipped_example {
+    use super::*;
+
+    #[test]
+    fn examples_fig02_rig_is_the_fig02_scene() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/fig02.rig");
+        let mut from_file = lightrig::rig::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!((from_file.render.width, from_file.render.height), (640, 480));
+        from_file.render.width = 64;
+        from_file.render.height = 48;
+        from_file.render.spp = 2;
+        let in_code = fig02(64, 48, 2);
+        let a = render_doc(&from_file, &opts(0));
+        let b = render_doc(&in_code, &opts(0));
+        let names = |f: &Frame| f.lights.iter().map(|l| l.name.clone()).collect::<Vec<_>>();
+        let mut na = names(&a);
+        let mut nb = names(&b);
+        na.sort();
+        nb.sort();
+        assert_eq!(na, nb);
+        assert_eq!(a.id, b.id);
+        for i in 0..a.beauty.len() {
+            for c in 0..4 {
+                let (x, y) = (a.beauty[i][c], b.beauty[i][c]);
+                assert!((x - y).abs() <= 1e-4 * x.abs().max(1.0), "pixel {i}: {x} vs {y}");
+            }
+        }
+    }
+}

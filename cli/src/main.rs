@@ -1,5 +1,6 @@
 //! The `lightrig` command: render and probe `.rig` scenes.
 
+mod diagnostic;
 mod probe;
 mod render_cmd;
 

@@ -1,0 +1,414 @@
+//! A light's (or blocker's) cross-section: a superellipse with per-side
+//! soft edges (section 2.2).
+
+use falloff::EdgeCurve;
+use glam::Vec2;
+
+use crate::clip::soft_clip;
+use crate::error::ShapeError;
+use crate::ray::gauge;
+
+/// The widths of the soft edge zone on each side of a superellipse, in the
+/// same units as its radii, each finite and `>= 0`.
+///
+/// The edge of a side is added to the radius on that side to give the
+/// outer curve: the outer x radius is `width + left` for `x >= 0` and
+/// `width + right` for `x < 0`. Sides are named from the light's point of
+/// view looking down +z: `left` is +x, `right` is −x, `top` is +y, `bottom`
+/// is −y.
+///
+/// The default is no edge at all (a hard-edged shape). The paper has one
+/// width edge and one height edge ([`Edges::symmetric`]); separate sides go
+/// beyond it, as its appendix A suggests.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Edges {
+    /// The edge width on the +x side. Default 0.
+    pub left: f32,
+    /// The edge width on the −x side. Default 0.
+    pub right: f32,
+    /// The edge width on the +y side. Default 0.
+    pub top: f32,
+    /// The edge width on the −y side. Default 0.
+    pub bottom: f32,
+}
+
+impl Edges {
+    /// No soft edge: a hard-edged shape.
+    pub const NONE: Edges = Edges::uniform(0.0);
+
+    /// The paper's edges: `width_edge` on the left and right, `height_edge`
+    /// on the top and bottom.
+    #[inline]
+    #[must_use]
+    pub const fn symmetric(width_edge: f32, height_edge: f32) -> Edges {
+        Edges {
+            left: width_edge,
+            right: width_edge,
+            top: height_edge,
+            bottom: height_edge,
+        }
+    }
+
+    /// The same edge width `e` on all four sides.
+    #[inline]
+    #[must_use]
+    pub const fn uniform(e: f32) -> Edges {
+        Edges::symmetric(e, e)
+    }
+}
+
+/// A superellipse cross-section with soft edges: the shape of a light's
+/// pyramid (section 2.2, appendix A) or of a blocker.
+///
+/// Invariants, checked by [`Superellipse::new`]: `width` and `height` are
+/// finite and `>= 0`; every edge is finite and `>= 0`; the roundness `d` is
+/// in `[0, 1]`; every outer radius (radius plus the edge on that side) is
+/// positive and finite, so the centre is strictly inside the outer curve.
+///
+/// Points are in the shape's plane, centred on it, in the units of the
+/// radii (for a light, the z = 1 plane of light space). The value is full
+/// (1) inside the inner curve, with radii `width` and `height`, and 0
+/// outside the outer curve, whose radii are widened by the edges.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Superellipse {
+    width: f32,
+    height: f32,
+    edges: Edges,
+    roundness: f32,
+    curve: EdgeCurve,
+}
+
+impl Superellipse {
+    /// A superellipse with inner radii `width` (x) and `height` (y), soft
+    /// edges `edges`, roundness `d` and edge curve `curve`.
+    ///
+    /// * `width`, `height`: the inner x and y radii (half the full extent),
+    ///   finite and `>= 0`. A zero radius makes the inner curve a segment.
+    /// * `edges`: each side's edge width, finite and `>= 0`, same units.
+    /// * `roundness`: the paper's `d`, in `[0, 1]`: 1 an ellipse, 0 a
+    ///   rectangle, between a rounded rectangle.
+    /// * `curve`: the transition across the edge zone (the paper's is
+    ///   [`EdgeCurve::Smoothstep`], the default of `EdgeCurve`).
+    ///
+    /// # Errors
+    ///
+    /// [`ShapeError`] names the first parameter out of range: a NaN,
+    /// infinite or negative radius or edge, a roundness outside `[0, 1]`,
+    /// or an outer radius that is zero (or infinite) on some side.
+    pub fn new(
+        width: f32,
+        height: f32,
+        edges: Edges,
+        roundness: f32,
+        curve: EdgeCurve,
+    ) -> Result<Superellipse, ShapeError> {
+        let valid = |v: f32| v.is_finite() && v >= 0.0;
+        for (name, value) in [("width", width), ("height", height)] {
+            if !valid(value) {
+                return Err(ShapeError::Radius { name, value });
+            }
+        }
+        let sides = [
+            ("left", width, edges.left),
+            ("right", width, edges.right),
+            ("top", height, edges.top),
+            ("bottom", height, edges.bottom),
+        ];
+        for (side, _, value) in sides {
+            if !valid(value) {
+                return Err(ShapeError::Edge { side, value });
+            }
+        }
+        if !(0.0..=1.0).contains(&roundness) {
+            return Err(ShapeError::Roundness { value: roundness });
+        }
+        for (side, radius, edge) in sides {
+            let value = radius + edge;
+            if !(value > 0.0 && value.is_finite()) {
+                return Err(ShapeError::Outer { side, value });
+            }
+        }
+        Ok(Superellipse {
+            width,
+            height,
+            edges,
+            roundness,
+            curve,
+        })
+    }
+
+    /// The inner x radius, `>= 0`.
+    #[inline]
+    #[must_use]
+    pub fn width(&self) -> f32 {
+        self.width
+    }
+
+    /// The inner y radius, `>= 0`.
+    #[inline]
+    #[must_use]
+    pub fn height(&self) -> f32 {
+        self.height
+    }
+
+    /// The edge widths.
+    #[inline]
+    #[must_use]
+    pub fn edges(&self) -> Edges {
+        self.edges
+    }
+
+    /// The roundness `d`, in `[0, 1]`.
+    #[inline]
+    #[must_use]
+    pub fn roundness(&self) -> f32 {
+        self.roundness
+    }
+
+    /// The edge curve.
+    #[inline]
+    #[must_use]
+    pub fn curve(&self) -> EdgeCurve {
+        self.curve
+    }
+
+    /// The inner radii `(width, height)`: the curve inside which the value
+    /// is 1.
+    #[inline]
+    #[must_use]
+    pub fn inner(&self) -> Vec2 {
+        Vec2::new(self.width, self.height)
+    }
+
+    /// The outer radii `(A, B)` that apply in `p`'s quadrant: `A = width +
+    /// left` for `p.x >= 0` (−0 included) and `width + right` otherwise;
+    /// `B = height + top` for `p.y >= 0` and `height + bottom` otherwise.
+    /// Both positive and finite.
+    ///
+    /// The outer curve is made of four quarter superellipses, one per
+    /// quadrant, which meet on the axes.
+    #[inline]
+    #[must_use]
+    pub fn outer_for(&self, p: Vec2) -> Vec2 {
+        let e = self.edges;
+        Vec2::new(
+            self.width + if p.x >= 0.0 { e.left } else { e.right },
+            self.height + if p.y >= 0.0 { e.top } else { e.bottom },
+        )
+    }
+
+    /// The bounding rectangle of the outer curve, as `(min, max)` corners:
+    /// `(-(width + right), -(height + bottom))` and `(width + left, height +
+    /// top)`. [`Superellipse::clip`] is 0 outside it.
+    #[inline]
+    #[must_use]
+    pub fn outer_bounds(&self) -> (Vec2, Vec2) {
+        let e = self.edges;
+        (
+            Vec2::new(-(self.width + e.right), -(self.height + e.bottom)),
+            Vec2::new(self.width + e.left, self.height + e.top),
+        )
+    }
+
+    /// The soft clip factor at `p`, in `[0, 1]`: 1 inside the inner curve,
+    /// 0 on or outside the outer curve, the edge curve between
+    /// ([`soft_clip`](crate::soft_clip) with the outer radii of `p`'s
+    /// quadrant, [`Superellipse::outer_for`]).
+    ///
+    /// Continuous (for a positive width and height), also across the axes
+    /// where the edges change: on an axis the other axis's edge has no
+    /// influence. Symmetric in the sign of x and y when the edges are.
+    /// A NaN coordinate gives NaN.
+    #[inline]
+    #[must_use]
+    pub fn clip(&self, p: Vec2) -> f32 {
+        soft_clip(
+            p,
+            self.inner(),
+            self.outer_for(p),
+            self.roundness,
+            self.curve,
+        )
+    }
+
+    /// How far `p` is from the centre toward the outer curve: 0 at the
+    /// centre, 1 on the outer curve, 2 twice as far along the same ray, and
+    /// so on; `1 / `[`Superellipse::outer_ray_param`].
+    ///
+    /// With `rho` the distance of `p` from the centre, `rho / radial(p)` is
+    /// the distance from the centre to the outer curve in `p`'s direction
+    /// (the beam distribution's `rho_edge`). For `d = 0` it is the
+    /// rectangle's max-norm `max(|x| / A, |y| / B)`, the `d -> 0` limit.
+    /// Continuous, `>= 0`, linear along each ray. A NaN coordinate gives
+    /// NaN.
+    #[inline]
+    #[must_use]
+    pub fn radial(&self, p: Vec2) -> f32 {
+        let outer = self.outer_for(p);
+        gauge(p.x.abs(), p.y.abs(), outer.x, outer.y, self.roundness).norm()
+    }
+
+    /// Appendix A's `r`: the factor by which to scale `p` to land on the
+    /// outer curve, in `(0, +inf]`; `+inf` at the centre, `> 1` inside the
+    /// outer curve, `< 1` outside. See [`ray_param`](crate::ray_param) and
+    /// [`Superellipse::radial`], its reciprocal.
+    #[inline]
+    #[must_use]
+    pub fn outer_ray_param(&self, p: Vec2) -> f32 {
+        1.0 / self.radial(p)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn shape(w: f32, h: f32, e: Edges, d: f32) -> Result<Superellipse, ShapeError> {
+        Superellipse::new(w, h, e, d, EdgeCurve::Smoothstep)
+    }
+
+    #[test]
+    fn constructor_rejects_bad_parameters() {
+        let ok = Edges::uniform(0.5);
+        assert_eq!(
+            shape(-1.0, 1.0, ok, 1.0),
+            Err(ShapeError::Radius {
+                name: "width",
+                value: -1.0
+            })
+        );
+        assert!(matches!(
+            shape(1.0, f32::NAN, ok, 1.0),
+            Err(ShapeError::Radius { name: "height", .. })
+        ));
+        assert_eq!(
+            shape(1.0, f32::INFINITY, ok, 1.0),
+            Err(ShapeError::Radius {
+                name: "height",
+                value: f32::INFINITY
+            })
+        );
+        let bad = Edges { top: -0.1, ..ok };
+        assert_eq!(
+            shape(1.0, 1.0, bad, 1.0),
+            Err(ShapeError::Edge {
+                side: "top",
+                value: -0.1
+            })
+        );
+        let bad = Edges {
+            right: f32::INFINITY,
+            ..ok
+        };
+        assert!(matches!(
+            shape(1.0, 1.0, bad, 1.0),
+            Err(ShapeError::Edge { side: "right", .. })
+        ));
+        for d in [-0.01, 1.01, f32::NAN, f32::INFINITY] {
+            assert!(matches!(
+                shape(1.0, 1.0, ok, d),
+                Err(ShapeError::Roundness { .. })
+            ));
+        }
+        let bad = Edges { bottom: 0.0, ..ok };
+        assert_eq!(
+            shape(1.0, 0.0, bad, 1.0),
+            Err(ShapeError::Outer {
+                side: "bottom",
+                value: 0.0
+            })
+        );
+        assert!(matches!(
+            shape(f32::MAX, 1.0, Edges::uniform(f32::MAX), 1.0),
+            Err(ShapeError::Outer { side: "left", .. })
+        ));
+        // Zero inner radii are fine when the edges give the outer curve a
+        // size; so are hard edges on a non-degenerate shape.
+        assert!(shape(0.0, 0.0, Edges::uniform(1.0), 0.5).is_ok());
+        assert!(shape(1.0, 2.0, Edges::NONE, 0.0).is_ok());
+    }
+
+    #[test]
+    fn errors_display_the_parameter() {
+        let e = shape(1.0, 1.0, Edges::NONE, 2.0).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "superellipse roundness must be in [0, 1], got 2"
+        );
+        let e = shape(1.0, 0.0, Edges::symmetric(1.0, 0.0), 1.0).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "superellipse outer radius on the top side (radius plus edge) must be positive and finite, got 0"
+        );
+        let _: &dyn std::error::Error = &e;
+    }
+
+    #[test]
+    fn edges_constructors() {
+        let e = Edges::symmetric(0.5, 0.25);
+        assert_eq!((e.left, e.right, e.top, e.bottom), (0.5, 0.5, 0.25, 0.25));
+        assert_eq!(Edges::uniform(0.1), Edges::symmetric(0.1, 0.1));
+        assert_eq!(Edges::default(), Edges::NONE);
+    }
+
+    #[test]
+    fn asymmetric_edges_by_hand() {
+        // width 2, height 1; left 1 (+x), right 0.5 (-x), top 0.25 (+y),
+        // bottom 0.5 (-y). Halfway through each side's edge is 0.5.
+        let e = Edges {
+            left: 1.0,
+            right: 0.5,
+            top: 0.25,
+            bottom: 0.5,
+        };
+        for d in [0.0, 0.3, 1.0] {
+            let s = shape(2.0, 1.0, e, d).unwrap();
+            assert_eq!(s.clip(Vec2::new(2.5, 0.0)), 0.5);
+            assert_eq!(s.clip(Vec2::new(-2.25, 0.0)), 0.5);
+            assert_eq!(s.clip(Vec2::new(0.0, 1.125)), 0.5);
+            assert_eq!(s.clip(Vec2::new(0.0, -1.25)), 0.5);
+            assert_eq!(s.clip(Vec2::new(3.0, 0.0)), 0.0);
+            assert_eq!(s.clip(Vec2::new(-2.5, 0.0)), 0.0);
+            assert_eq!(s.clip(Vec2::new(0.0, 1.25)), 0.0);
+            assert_eq!(s.clip(Vec2::new(0.0, -1.5)), 0.0);
+            assert_eq!(s.clip(Vec2::new(-1.99, 0.0)), 1.0);
+            assert_eq!(s.outer_for(Vec2::new(1.0, -1.0)), Vec2::new(3.0, 1.5));
+            assert_eq!(s.outer_for(Vec2::new(-0.0, 0.0)), Vec2::new(3.0, 1.25));
+            assert_eq!(s.outer_for(Vec2::new(-1.0, 1.0)), Vec2::new(2.5, 1.25));
+            assert_eq!(
+                s.outer_bounds(),
+                (Vec2::new(-2.5, -1.5), Vec2::new(3.0, 1.25))
+            );
+        }
+    }
+
+    #[test]
+    fn radial_by_hand() {
+        let s = shape(2.0, 1.0, Edges::symmetric(1.0, 1.0), 1.0).unwrap();
+        // Outer ellipse 3 x 2.
+        assert_eq!(s.radial(Vec2::ZERO), 0.0);
+        assert_eq!(s.outer_ray_param(Vec2::ZERO), f32::INFINITY);
+        assert_eq!(s.radial(Vec2::new(-3.0, 0.0)), 1.0);
+        assert_eq!(s.radial(Vec2::new(0.0, 1.0)), 0.5);
+        assert_eq!(s.outer_ray_param(Vec2::new(0.0, -4.0)), 0.5);
+        // (1.5, 1): (0.5^2 + 0.5^2)^(1/2) = sqrt(1/2).
+        let r = s.radial(Vec2::new(1.5, 1.0));
+        assert!((r - std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-6, "{r}");
+        // The rectangle: the max-norm.
+        let s = shape(2.0, 1.0, Edges::symmetric(1.0, 1.0), 0.0).unwrap();
+        assert_eq!(s.radial(Vec2::new(1.5, -1.9)), 0.95);
+        assert!(s.radial(Vec2::new(f32::NAN, 1.0)).is_nan());
+    }
+
+    #[test]
+    fn accessors() {
+        let e = Edges::symmetric(0.5, 0.25);
+        let s = Superellipse::new(2.0, 1.0, e, 0.3, EdgeCurve::Linear).unwrap();
+        assert_eq!(s.width(), 2.0);
+        assert_eq!(s.height(), 1.0);
+        assert_eq!(s.edges(), e);
+        assert_eq!(s.roundness(), 0.3);
+        assert_eq!(s.curve(), EdgeCurve::Linear);
+        assert_eq!(s.inner(), Vec2::new(2.0, 1.0));
+    }
+}

@@ -574,6 +574,19 @@ mod errors {
             e.help(),
             Some("`density` is a key of [[blocker]], not of [[light]]")
         );
+        // Not a typo of a light key: no false "did you mean `rays`?".
+        let e = fail("[[light]]\nname = \"key\"\nradius = 2\n");
+        assert_eq!(
+            e.help(),
+            Some("`radius` is a key of [[object]], not of [[light]]")
+        );
+        let e = fail("[[light]]\nname = \"key\"\nfalloff_dist = 2\n");
+        assert_eq!(e.help(), Some("did you mean `falloff_distance`?"));
+        let e = fail("[render]\ninclude = \"base.rig\"\n");
+        assert!(
+            e.help().unwrap().contains("before the first [table]"),
+            "{e}"
+        );
         let e = fail("[[lights]]\nname = \"key\"\n");
         check(
             &e,
@@ -1048,8 +1061,7 @@ mod errors {
         assert_eq!(e.line(), Some(2));
         assert_eq!(e.key(), "");
         let e = fail("[[light]]\nname = \"a\"\nname = \"b\"\n");
-        assert_eq!(e.kind(), ErrorKind::Syntax, "{e}");
-        assert_eq!(e.line(), Some(3));
+        check(&e, ErrorKind::Syntax, 3, 1, "", "duplicate key `name`");
     }
 
     #[test]
@@ -1154,6 +1166,129 @@ mod includes {
             Geometry::Mesh(dir.join("lights").join("pot.glb"))
         );
         assert_eq!(doc.objects[1].material.as_deref(), Some("grey"));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn later_keys_supersede_their_groups() {
+        let dir = scratch("supersede");
+        write(
+            &dir,
+            "base.rig",
+            r#"
+            [[light]]
+            name = "key"
+            width = 0.3
+            roundness = 0.5
+            from = [0, 5, 0]
+            rays = "radial"
+            [[object]]
+            name = "o"
+            primitive = "box"
+            size = [1, 2, 3]
+            [[blocker]]
+            name = "b"
+            center = [0, 0, 0]
+            normal = [0, 0, 1]
+            width = 1
+            height = 1
+            origin = [1, 1, 1]
+            [camera]
+            fov = 30
+            [render]
+            filter = "gaussian"
+            filter_radius = 3
+            "#,
+        );
+        let shot = write(
+            &dir,
+            "shot.rig",
+            r#"
+            include = "base.rig"
+            [[light]]
+            name = "key"
+            shape = "none"
+            transform = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+            ray_direction = [0, -1, 0]
+            [[object]]
+            name = "o"
+            primitive = "sphere"
+            [[blocker]]
+            name = "b"
+            direction = [0, 0, -1]
+            [camera]
+            projection = "orthographic"
+            ortho_height = 3
+            [render]
+            filter = "box"
+            "#,
+        );
+        let doc = rig::load(&shot).unwrap_or_else(|e| panic!("{e}"));
+        let key = &doc.lights[0].params;
+        assert_eq!(key.shape, None);
+        assert_eq!(key.placement, Placement::Matrix(Mat4::IDENTITY));
+        assert_eq!(key.rays, Rays::ParallelTo(Vec3::NEG_Y));
+        assert_eq!(
+            doc.objects[0].geometry,
+            Geometry::Primitive(Primitive::Sphere { radius: 0.5 })
+        );
+        assert_eq!(
+            doc.blockers[0].params.source,
+            BlockerSource::Direction(Vec3::NEG_Z)
+        );
+        assert_eq!(
+            doc.camera.projection,
+            CameraProjection::Orthographic { height: 3.0 }
+        );
+        assert_eq!(doc.render.filter, PixelFilter::Box);
+        // Without the override's keys, the same included keys now conflict.
+        write(
+            &dir,
+            "shot.rig",
+            "include = \"base.rig\"\n[[light]]\nname = \"key\"\nangle = 10\nwidth = 0.2\n",
+        );
+        let e = rig::load(&shot).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::Conflict);
+        assert_eq!(e.file(), Some(shot.as_path()));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn nested_and_diamond_includes_resolve_per_file() {
+        let dir = scratch("diamond");
+        std::fs::create_dir_all(dir.join("lib/sub")).unwrap();
+        write(
+            &dir,
+            "lib/common.rig",
+            "[[material]]\nname = \"grey\"\nkd = 0.5\n",
+        );
+        write(
+            &dir,
+            "lib/sub/props.rig",
+            "include = \"../common.rig\"\n[[object]]\nname = \"vase\"\nmesh = \"vase.obj\"\nmaterial = \"grey\"\n",
+        );
+        write(
+            &dir,
+            "lib/lights.rig",
+            "include = \"common.rig\"\n[[light]]\nname = \"key\"\n",
+        );
+        let shot = write(
+            &dir,
+            "shot.rig",
+            "include = [\"lib/lights.rig\", \"lib/sub/props.rig\"]\n",
+        );
+        let doc = rig::load(&shot).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(
+            doc.materials.len(),
+            1,
+            "a file included twice merges with itself"
+        );
+        assert_eq!(doc.materials[0].kd, 0.5);
+        assert_eq!(
+            doc.objects[0].geometry,
+            Geometry::Mesh(dir.join("lib/sub").join("vase.obj"))
+        );
+        assert_eq!(doc.lights[0].name, "key");
         let _ = std::fs::remove_dir_all(&dir);
     }
 

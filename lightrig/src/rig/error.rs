@@ -68,6 +68,12 @@ impl ErrorKind {
     }
 }
 
+impl fmt::Display for ErrorKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.describe())
+    }
+}
+
 /// An error in a `.rig` document, with everything needed to show it
 /// against its source: the file it is in (an included file when the
 /// problem is there), that file's full text, the byte span, the 1-based

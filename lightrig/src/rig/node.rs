@@ -134,8 +134,21 @@ pub(crate) fn parse_document(sources: &Sources, file: FileId, text: &str) -> Res
         }
         Err(err) => {
             let span = err.span().unwrap_or(0..0);
-            let message = err.message().trim().replace('\n', "; ");
-            Err(sources.error(ErrorKind::Syntax, file, span, "", message))
+            let mut message = err.message().trim().replace('\n', "; ");
+            let mut help = None;
+            if message == "duplicate key" {
+                if let Some(key) = text.get(span.clone()).filter(|k| k.len() <= 80) {
+                    message = format!("duplicate key `{key}`");
+                }
+                help = Some(
+                    "a key may appear once per table; a later file can override an \
+                     included table"
+                        .to_owned(),
+                );
+            }
+            Err(sources
+                .error(ErrorKind::Syntax, file, span, "", message)
+                .with_help_opt(help))
         }
     }
 }

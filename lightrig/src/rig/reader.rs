@@ -53,18 +53,28 @@ pub(crate) static TABLES: &[TableSpec] = &[
 ];
 
 /// The candidate closest to `word` when it is close enough to be a likely
-/// typo (Jaro-Winkler similarity >= 0.8, or equal ignoring case).
+/// typo: equal ignoring case; or Jaro-Winkler similarity >= 0.8 with at
+/// most max(2, len/3) edits (Damerau-Levenshtein) or the word a prefix of
+/// the candidate (`falloff_dist`).
 pub(crate) fn closest<'k>(
     word: &str,
     candidates: impl IntoIterator<Item = &'k str>,
 ) -> Option<&'k str> {
     let lower = word.to_lowercase();
+    let max_edits = (lower.chars().count() / 3).max(2);
     let mut best: Option<(&str, f64)> = None;
     for c in candidates {
         let score = if c.eq_ignore_ascii_case(word) {
             2.0
         } else {
-            strsim::jaro_winkler(&lower, c)
+            let similar = strsim::jaro_winkler(&lower, c);
+            let near = strsim::damerau_levenshtein(&lower, c) <= max_edits
+                || (lower.len() >= 3 && c.starts_with(&lower));
+            if near {
+                similar
+            } else {
+                0.0
+            }
         };
         if best.is_none_or(|(_, s)| score > s) {
             best = Some((c, score));
@@ -448,6 +458,9 @@ impl<'a> TableReader<'a> {
             let key = &e.key.name;
             let help = match closest(key, spec.keys.iter().copied()) {
                 Some(best) => Some(format!("did you mean `{best}`?")),
+                None if key == "include" => Some(
+                    "a top-level `include` must come before the first [table] header".to_owned(),
+                ),
                 None => elsewhere_except(key, Some(spec.name)).map(|tables| {
                     format!("`{key}` is a key of {tables}, not of {}", table_label(spec))
                 }),

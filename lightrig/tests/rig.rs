@@ -1005,8 +1005,11 @@ mod errors {
             "[camera] → to",
             "same point",
         );
-        let e = fail("[camera]\nfrom = [0, 5, 0]\nto = [0, 0, 0]\n");
-        check(&e, ErrorKind::Degenerate, 3, 6, "[camera] → to", "parallel");
+        let e = fail("[camera]\nfrom = [0, 5, 0]\nto = [0, 0, 0]\nup = [0, -1, 0]\n");
+        check(&e, ErrorKind::Degenerate, 4, 6, "[camera] → up", "parallel");
+        // Without `up`, a top-down camera rolls to −Z instead.
+        let doc = parse("[camera]\nfrom = [0, 5, 0]\nto = [0, 0, 0]\n");
+        assert_eq!(doc.camera.up, Vec3::NEG_Z);
         let e = fail("[[blocker]]\nname = \"b\"\ncenter = [0,0,0]\nnormal = [0,0,1]\nup = [0,0,-3]\nwidth = 1\nheight = 1\n");
         check(
             &e,

@@ -3,7 +3,7 @@
 use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
 use super::super::reader::{Arity, Bounds, TableReader, TableSpec};
-use super::{error_at_first, parallel};
+use super::{default_up, error_at_first, parallel};
 use crate::params::{CameraDesc, CameraProjection};
 
 pub(crate) const SPEC: TableSpec = TableSpec {
@@ -32,7 +32,7 @@ pub(crate) fn read(mut r: TableReader<'_>) -> Result<CameraDesc, Error> {
     let d = CameraDesc::default();
     let from = r.vec3("from", Bounds::ANY)?.unwrap_or(d.from);
     let to = r.vec3("to", Bounds::ANY)?.unwrap_or(d.to);
-    let up = r.direction("up")?.unwrap_or(d.up);
+    let up_given = r.direction("up")?;
     let axis = to - from;
     if axis.try_normalize().is_none() {
         return Err(error_at_first(
@@ -42,6 +42,15 @@ pub(crate) fn read(mut r: TableReader<'_>) -> Result<CameraDesc, Error> {
             format!("the camera looks from {from} to the same point"),
         ));
     }
+    // Without an explicit `up`, a camera looking straight up or down rolls
+    // so that −Z is up in the image (as a light's default does).
+    let up = up_given.unwrap_or_else(|| {
+        if parallel(axis, d.up) {
+            default_up(axis)
+        } else {
+            d.up
+        }
+    });
     if parallel(axis, up) {
         return Err(error_at_first(
             &r,

@@ -608,7 +608,7 @@ impl Light {
     /// the light answers "on which span can it be non-zero").
     #[must_use]
     pub fn ray_span(&self, origin: Vec3, dir: Vec3, t_max: f32) -> Option<(f32, f32)> {
-        if !self.enabled || !(t_max > 0.0) {
+        if !self.enabled || t_max.is_nan() || t_max <= 0.0 {
             return None;
         }
         let o = self.frame.to_local(origin);

@@ -337,10 +337,18 @@ impl DistanceFalloff {
         s * (beta * x.ln()).exp_m1()
     }
 
-    /// `(L/d)^α` for `d >= L`, in `(0, 1]` (0 at `d = +∞`).
+    /// `(L/d)^α` for `d >= L`, in `(0, 1]` (0 at `d = +∞`). The inverse
+    /// square and the inverse law skip `powf`.
     #[inline]
     fn power_ratio(&self, d: f32) -> f64 {
-        (f64::from(self.l) / f64::from(d)).powf(f64::from(self.alpha))
+        let r = f64::from(self.l) / f64::from(d);
+        if self.alpha == 2.0 {
+            r * r
+        } else if self.alpha == 1.0 {
+            r
+        } else {
+            r.powf(f64::from(self.alpha))
+        }
     }
 
     /// `K (L/d)^α` for `d >= L`, at most K.

@@ -29,9 +29,11 @@ fn curve() -> impl Strategy<Value = EdgeCurve> {
 }
 
 /// Parameters of a light with a real clamp: K in [1e-3, 1e3], M/K in
-/// [1.05, 1e4], L in [1e-2, 1e2], α in [0.05, 8].
+/// [1.05, 1e4], L in [1e-2, 1e2], α in [0.05, 8] or exactly 1 or 2 (the
+/// laws with a fast path).
 fn clamp_params() -> impl Strategy<Value = (f32, f32, f32, f32)> {
-    (1e-3f32..1e3, 1.05f32..1e4, 1e-2f32..1e2, 0.05f32..8.0)
+    let alpha = prop_oneof![Just(1.0f32), Just(2.0f32), 0.05f32..8.0];
+    (1e-3f32..1e3, 1.05f32..1e4, 1e-2f32..1e2, alpha)
         .prop_map(|(k, ratio, l, alpha)| (k, k * ratio, l, alpha))
 }
 

@@ -39,6 +39,7 @@ fn desc(params: LightParams, blockers: Vec<String>) -> LightDesc {
         blockers,
         include: vec!["*".into()],
         exclude: vec![],
+        ..LightDesc::default()
     }
 }
 

@@ -10,6 +10,7 @@ use glam::{Mat4, Vec2, Vec3};
 use std::path::PathBuf;
 
 pub use falloff::EdgeCurve;
+pub use projector::{Channel, ColorSpace, NoiseMode, Projection, Wrap};
 
 /// Where a light (or a shadow camera, or a texture frame) sits and looks.
 #[derive(Clone, Debug, PartialEq)]
@@ -321,6 +322,40 @@ pub struct LightDesc {
     pub include: Vec<String>,
     /// Object-name globs the light does not light. Default empty.
     pub exclude: Vec<String>,
+    /// Names of `[[shadow]]` tables whose volumes of darkness inhibit this
+    /// light, in order (a light casts no shadow unless it references one;
+    /// several lights may share one). All exist. Default empty.
+    pub shadows: Vec<String>,
+    /// Names of `[[texture]]` tables (cookies, slides, noise) projected
+    /// through this light, in order. All exist. Default empty.
+    pub textures: Vec<String>,
+    /// Whether the light scatters in the scene's `[fog]`. Default true.
+    pub fog: bool,
+    /// Scale of the light's fog contribution, >= 0. Default 1.
+    pub fog_scale: f32,
+    /// Whether the light illuminates surfaces at all; `false` makes a
+    /// fog-only light (Plate 4's flashlight beam). Default true.
+    pub surfaces: bool,
+}
+
+impl Default for LightDesc {
+    /// An enabled default light named `light` that lights every object,
+    /// with no blockers, shadows or textures, that scatters in fog.
+    fn default() -> Self {
+        Self {
+            name: "light".into(),
+            enabled: true,
+            params: LightParams::default(),
+            blockers: Vec::new(),
+            include: vec!["*".into()],
+            exclude: Vec::new(),
+            shadows: Vec::new(),
+            textures: Vec::new(),
+            fog: true,
+            fog_scale: 1.0,
+            surfaces: true,
+        }
+    }
 }
 
 /// Orthographic or perspective camera projection.
@@ -556,6 +591,193 @@ impl Default for MaterialDesc {
     }
 }
 
+/// A projection frame placed in the scene for a shadow camera or a
+/// texture: the "cheated" origin and direction of section 2.3 and 2.4.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrameDesc {
+    /// Where it sits and looks (light-space conventions: looks down +Z).
+    pub placement: Placement,
+    /// Perspective (rays from the origin) or parallel (rays along +Z).
+    pub projection: Projection,
+    /// Window half-size: tangents of the half-angles for perspective,
+    /// world units for parallel; `None` = fit the light's outer shape (the
+    /// light's window), or 1 × 1 for a shapeless light.
+    pub half_size: Option<Vec2>,
+    /// Shear of the centre line (dimensionless). Default (0, 0).
+    pub shear: Vec2,
+}
+
+/// How a `[[shadow]]` computes its volume of darkness.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ShadowMethod {
+    /// A depth map rendered from the shadow camera (Williams 1978) with
+    /// percentage-closer filtering (Reeves, Salesin and Cook 1987).
+    Map {
+        /// Map size in texels per side, 1..=16384. Default 1024.
+        resolution: u32,
+        /// PCF filter width as a fraction of the map's width, >= 0 (0 =
+        /// one tap). Default 0.002.
+        blur: f32,
+        /// PCF taps, 1..=256. Default 16.
+        samples: u32,
+        /// Constant depth bias, world units along the camera axis, >= 0.
+        /// Default 0.02.
+        bias: f32,
+        /// Slope-scaled bias (see the shadowmap crate), >= 0. Default 1.
+        slope_bias: f32,
+        /// Read the map from this EXR instead of rendering it (made once,
+        /// reused across frames and lights). Default none.
+        file: Option<PathBuf>,
+        /// Also write the rendered map to this EXR. Default none.
+        save: Option<PathBuf>,
+    },
+    /// Occlusion rays through the BVH toward the shadow camera's origin (or
+    /// against its axis for a parallel camera).
+    Raytraced {
+        /// Radius of the disk around the origin that rays sample, world
+        /// units, >= 0 (0 = hard shadows). Default 0.
+        soft_radius: f32,
+        /// Rays per lookup when `soft_radius > 0`, 1..=256. Default 16.
+        samples: u32,
+        /// Offset of the ray start along the surface normal, world units,
+        /// >= 0. Default 1e-3.
+        bias: f32,
+    },
+}
+
+/// A named `[[shadow]]` table: one volume of darkness (section 2.3).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShadowDesc {
+    /// Unique among shadows.
+    pub name: String,
+    /// Map or ray traced.
+    pub method: ShadowMethod,
+    /// The shadow camera; `None` = the frame of the first light that
+    /// references the shadow (moving it is how shadows are cheated).
+    pub camera: Option<FrameDesc>,
+    /// How much light the shadow stops, in [0, 1]. Default 1.
+    pub density: f32,
+    /// The color shadowed regions go to (linear RGB). Default black.
+    pub color: Vec3,
+    /// Object-name globs that cast into this shadow. Default `["*"]`;
+    /// objects with `casts_shadows = false` never do.
+    pub include: Vec<String>,
+    /// Object-name globs left out of this shadow. Default empty.
+    pub exclude: Vec<String>,
+}
+
+/// What a `[[texture]]` is.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TextureKind {
+    /// A single-channel matte that multiplies the attenuation (Figs. 17–18).
+    Cookie {
+        /// Image file (PNG, JPEG or EXR), resolved against the `.rig` file.
+        file: PathBuf,
+        /// Which channel is the matte. Default luminance.
+        channel: Channel,
+        /// Use 1 − value. Default false.
+        invert: bool,
+    },
+    /// A full-color image that filters the light's color (Fig. 20).
+    Slide {
+        /// Image file (PNG, JPEG or EXR), resolved against the `.rig` file.
+        file: PathBuf,
+    },
+    /// 2D noise projected like a texture ("dirty" lights).
+    Noise {
+        /// Strength in [0, 1]. Default 0.5.
+        amplitude: f32,
+        /// Cycles per unit of texture space, > 0. Default 4.
+        frequency: f32,
+        /// Offset in texture space (animate it to make the noise move).
+        offset: Vec2,
+        /// Octaves of fractal noise, 1..=8. Default 3.
+        octaves: u32,
+        /// Seed. Default 0.
+        seed: u32,
+        /// Modifies intensity (gray) or color. Default intensity.
+        mode: NoiseMode,
+    },
+}
+
+/// A named `[[texture]]` table: a cookie, slide or noise projected through
+/// the lights that reference it (section 2.4).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextureDesc {
+    /// Unique among textures.
+    pub name: String,
+    /// Cookie, slide or noise.
+    pub kind: TextureKind,
+    /// Its own projection frame (a cheated origin and direction); `None` =
+    /// the light's own frame and window.
+    pub frame: Option<FrameDesc>,
+    /// How strongly it applies, in [0, 1]. Default 1.
+    pub intensity: f32,
+    /// Outside [0, 1]²: clamp, repeat or black. Default black for cookies
+    /// and slides, repeat for noise.
+    pub wrap: Wrap,
+    /// Texture-space scale, applied as `st · scale + offset`. Default (1, 1).
+    pub scale: Vec2,
+    /// Texture-space offset. Default (0, 0).
+    pub offset: Vec2,
+    /// Filter width (texture units) at `near_depth`. Default 0.
+    pub near_blur: f32,
+    /// Filter width at `far_depth`. Default = `near_blur`.
+    pub far_blur: f32,
+    /// Depth (light-space units along the projection axis) of `near_blur`.
+    /// Default 0.
+    pub near_depth: f32,
+    /// Depth of `far_blur`. Default 10.
+    pub far_depth: f32,
+    /// How the file's values are decoded. Default: follow the file.
+    pub color_space: ColorSpace,
+}
+
+/// Phase function of the fog.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum FogPhase {
+    /// Scatters equally in every direction (the default).
+    #[default]
+    Isotropic,
+    /// Henyey-Greenstein with anisotropy g in (−1, 1); g > 0 scatters
+    /// forward (brighter looking into the light).
+    HenyeyGreenstein {
+        /// The anisotropy.
+        g: f32,
+    },
+}
+
+/// The `[fog]` table: single scattering of the lights along view rays.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FogDesc {
+    /// Scattering density, per world unit, >= 0. Default 0.05.
+    pub density: f32,
+    /// Tint of the scattered light (linear RGB). Default (1, 1, 1).
+    pub color: Vec3,
+    /// Phase function. Default isotropic.
+    pub phase: FogPhase,
+    /// March step, world units, > 0. Default 0.1.
+    pub step_length: f32,
+    /// Whether the fog also dims what lies behind it. Default false.
+    pub extinction: bool,
+    /// Exponential height falloff `(base height, rate per world unit)`;
+    /// `None` = uniform fog. Default none.
+    pub height_falloff: Option<(f32, f32)>,
+}
+
+impl Default for FogDesc {
+    fn default() -> Self {
+        Self {
+            density: 0.05,
+            color: Vec3::ONE,
+            phase: FogPhase::Isotropic,
+            step_length: 0.1,
+            extinction: false,
+            height_falloff: None,
+        }
+    }
+}
+
 /// A whole validated `.rig` document (after includes are merged).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Document {
@@ -573,4 +795,10 @@ pub struct Document {
     pub objects: Vec<ObjectDesc>,
     /// `[[material]]` tables.
     pub materials: Vec<MaterialDesc>,
+    /// `[[shadow]]` tables.
+    pub shadows: Vec<ShadowDesc>,
+    /// `[[texture]]` tables.
+    pub textures: Vec<TextureDesc>,
+    /// `[fog]`, when the scene has fog.
+    pub fog: Option<FogDesc>,
 }

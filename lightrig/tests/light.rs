@@ -25,6 +25,7 @@ fn desc(params: LightParams) -> LightDesc {
         blockers: vec![],
         include: vec!["*".into()],
         exclude: vec![],
+        ..LightDesc::default()
     }
 }
 

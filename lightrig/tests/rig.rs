@@ -265,6 +265,7 @@ mod keys {
             blockers: vec!["flag".into(), "card".into()],
             include: vec!["chair*".into(), "table".into()],
             exclude: vec!["floor".into()],
+            ..LightDesc::default()
         };
         assert_eq!(*l, expected);
     }

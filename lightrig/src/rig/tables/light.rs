@@ -185,6 +185,7 @@ pub(crate) fn read(mut r: TableReader<'_>, blockers: &[BlockerDesc]) -> Result<L
         blockers,
         include,
         exclude,
+        ..LightDesc::default()
     })
 }
 

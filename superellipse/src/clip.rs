@@ -24,6 +24,8 @@ use crate::ray::gauge;
 /// step only depends on their ratios); the crossings `Qc`, `Rc` then come
 /// out as a radius divided by the rounding factor, so on the axes they are
 /// exactly `a, A` or `b, B` and the result is bit for bit the rectangle's.
+/// Points beyond the outer radius on the major axis, or well inside the
+/// inner curve, are decided from the axis ratios alone, without powers.
 ///
 /// For `d = 0` it is the paper's pure rectangle, composed from x and y
 /// clipping: `(1 - step(a, A, |Px|)) * (1 - step(b, B, |Py|))`. This has a
@@ -57,6 +59,9 @@ use crate::ray::gauge;
 #[inline]
 #[must_use]
 pub fn soft_clip(p: Vec2, inner: Vec2, outer: Vec2, d: f32, curve: EdgeCurve) -> f32 {
+    if d.is_nan() || d < 0.0 {
+        return f32::NAN;
+    }
     let (x, y) = (p.x.abs(), p.y.abs());
     if d == 0.0 {
         if !(inner.x >= 0.0 && inner.y >= 0.0 && outer.x >= 0.0 && outer.y >= 0.0) {
@@ -64,8 +69,8 @@ pub fn soft_clip(p: Vec2, inner: Vec2, outer: Vec2, d: f32, curve: EdgeCurve) ->
         }
         return (1.0 - curve.step(inner.x, outer.x, x)) * (1.0 - curve.step(inner.y, outer.y, y));
     }
-    let o = gauge(x, y, outer.x, outer.y, d);
-    let i = gauge(x, y, inner.x, inner.y, d);
+    let o = gauge(x, y, outer.x, outer.y);
+    let i = gauge(x, y, inner.x, inner.y);
     if o.m.is_nan() || i.m.is_nan() {
         return f32::NAN;
     }
@@ -74,18 +79,31 @@ pub fn soft_clip(p: Vec2, inner: Vec2, outer: Vec2, d: f32, curve: EdgeCurve) ->
         return 1.0;
     }
     // Measure the ray by its coordinate c on the outer curve's major axis.
-    // There the outer crossing is c / (m·g) with m = c / radius: radius / g.
-    let (c, far, major_inner) = if o.y_major {
-        (y, outer.y / o.g, inner.y)
+    let (c, outer_major, inner_major) = if o.y_major {
+        (y, outer.y, inner.y)
     } else {
-        (x, outer.x / o.g, inner.x)
+        (x, outer.x, inner.x)
     };
+    // Two early answers that need no powers, with the same result as the
+    // full computation below. Beyond the outer radius on the major axis the
+    // point is outside (the crossing, radius / g, is at most the radius).
+    if c >= outer_major {
+        return 0.0;
+    }
+    // Well inside the inner curve: its norm m·g is below 1, as
+    // g <= 2^(d/2) <= 1 + 0.41422 d for d in [0, 1] (a convex function under
+    // its chord), with a margin for rounding.
+    if d <= 1.0 && i.m * (1.0 + 0.415 * d) < 0.999 {
+        return 1.0;
+    }
+    // The outer crossing is c / (m·g) with m = c / radius: radius / g.
+    let far = outer_major / o.rounding(d);
     let near = if i.y_major == o.y_major {
-        major_inner / i.g
+        inner_major / i.rounding(d)
     } else {
         // The inner curve's major axis is the other one; c / (m·g) is at
         // most the inner radius on c's axis, so it cannot overflow.
-        c / (i.m * i.g)
+        c / i.norm(d)
     };
     1.0 - curve.step(near, far, c)
 }

@@ -7,17 +7,17 @@
 /// `g = (1 + (s / m)^(2/d))^(d/2)` in `[1, 2^(d/2)]` is the rounding factor
 /// from the smaller ratio `s`.
 ///
-/// Kept apart, `m` and `g` let [`crate::soft_clip`] find where the ray
-/// crosses a curve without dividing by `m` at all when the crossing lies on
-/// the same major axis (that is what makes it agree bit for bit with the
-/// rectangle on the axes).
+/// Kept apart, `m` and `g` let [`crate::soft_clip`] decide most points from
+/// `m` alone and find where the ray crosses a curve without dividing by `m`
+/// when the crossing lies on the same major axis (that is what makes it
+/// agree bit for bit with the rectangle on the axes).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Gauge {
     /// The larger axis ratio (`+inf` for a zero radius under a non-zero
     /// coordinate, NaN for invalid input).
     pub(crate) m: f32,
-    /// The rounding factor, in `[1, 2^(d/2)]`; 1 when `m` is 0 or `+inf`.
-    pub(crate) g: f32,
+    /// The smaller axis ratio.
+    s: f32,
     /// Whether the y ratio is the larger one (ties go to y).
     pub(crate) y_major: bool,
 }
@@ -25,14 +25,26 @@ pub(crate) struct Gauge {
 impl Gauge {
     const NAN: Gauge = Gauge {
         m: f32::NAN,
-        g: f32::NAN,
+        s: f32::NAN,
         y_major: false,
     };
 
+    /// The rounding factor `g` for roundness `d >= 0`, in `[1, 2^(d/2)]`;
+    /// 1 when `m` is 0 or `+inf` (the norm is then 0 or `+inf` whatever
+    /// `g` is) or NaN.
+    #[inline]
+    pub(crate) fn rounding(self, d: f32) -> f32 {
+        if self.m > 0.0 && self.m < f32::INFINITY {
+            rounding(self.s / self.m, d)
+        } else {
+            1.0
+        }
+    }
+
     /// The norm `m * g`: 0 at the centre, 1 on the curve.
     #[inline]
-    pub(crate) fn norm(self) -> f32 {
-        self.m * self.g
+    pub(crate) fn norm(self, d: f32) -> f32 {
+        self.m * self.rounding(d)
     }
 }
 
@@ -64,31 +76,31 @@ fn rounding(t: f32, d: f32) -> f32 {
     }
 }
 
-/// The gauge of `(x, y)`, `x, y >= 0` (or NaN), for radii `a`, `b` and
-/// roundness `d`. Negative or NaN radii or `d` give a NaN gauge.
+/// The gauge of `(x, y)`, `x, y >= 0` (or NaN), for radii `a`, `b`.
+/// Negative or NaN radii give a NaN gauge.
 #[inline]
-pub(crate) fn gauge(x: f32, y: f32, a: f32, b: f32, d: f32) -> Gauge {
-    if !(a >= 0.0 && b >= 0.0 && d >= 0.0) {
+pub(crate) fn gauge(x: f32, y: f32, a: f32, b: f32) -> Gauge {
+    if !(a >= 0.0 && b >= 0.0) {
         return Gauge::NAN;
     }
     let u = ratio(x, a);
     let v = ratio(y, b);
-    let (m, s, y_major) = if v >= u {
-        (v, u, true)
+    if v >= u {
+        Gauge {
+            m: v,
+            s: u,
+            y_major: true,
+        }
     } else if u > v {
-        (u, v, false)
+        Gauge {
+            m: u,
+            s: v,
+            y_major: false,
+        }
     } else {
         // One of them is NaN.
-        return Gauge::NAN;
-    };
-    let g = if m > 0.0 && m < f32::INFINITY {
-        rounding(s / m, d)
-    } else {
-        // The centre (m = 0) or a point beyond a zero radius (m = inf): the
-        // norm is 0 or inf whatever g is.
-        1.0
-    };
-    Gauge { m, g, y_major }
+        Gauge::NAN
+    }
 }
 
 /// The superellipse norm of `P = (px, py)`: `((|Px|/a)^(2/d) + (|Py|/b)^(2/d))^(d/2)`,
@@ -106,7 +118,10 @@ pub(crate) fn gauge(x: f32, y: f32, a: f32, b: f32, d: f32) -> Gauge {
 #[inline]
 #[must_use]
 pub fn norm(px: f32, py: f32, a: f32, b: f32, d: f32) -> f32 {
-    gauge(px.abs(), py.abs(), a, b, d).norm()
+    if d.is_nan() || d < 0.0 {
+        return f32::NAN;
+    }
+    gauge(px.abs(), py.abs(), a, b).norm(d)
 }
 
 /// Appendix A's ray parameter `q`: the factor by which to scale `P` so that

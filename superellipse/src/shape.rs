@@ -245,7 +245,7 @@ impl Superellipse {
     #[must_use]
     pub fn radial(&self, p: Vec2) -> f32 {
         let outer = self.outer_for(p);
-        gauge(p.x.abs(), p.y.abs(), outer.x, outer.y, self.roundness).norm()
+        gauge(p.x.abs(), p.y.abs(), outer.x, outer.y).norm(self.roundness)
     }
 
     /// Appendix A's `r`: the factor by which to scale `p` to land on the

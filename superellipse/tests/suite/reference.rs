@@ -1,9 +1,10 @@
 //! `ray_param` against a direct numeric root-find.
 
+use glam::Vec2;
 use proptest::prelude::*;
-use superellipse::{norm, ray_param};
+use superellipse::{norm, ray_param, soft_clip};
 
-use crate::common::bisect_q;
+use crate::common::{bisect_q, curve};
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(4096))]
@@ -59,5 +60,27 @@ proptest! {
         prop_assert_eq!(ray_param(s * x, s * y, a, b, d), q / s);
         prop_assert_eq!(ray_param(-x, y, a, b, d), q);
         prop_assert_eq!(ray_param(x, -y, a, b, d), q);
+    }
+
+    /// `soft_clip` is appendix A's `1 - step(q, r, 1)` with `q` and `r`
+    /// from `ray_param`, everywhere (inside, in the edge zone, outside), to
+    /// within rounding amplified by the edge width.
+    #[test]
+    fn soft_clip_is_the_papers_step(
+        a in 0.1f32..5.0,
+        b in 0.1f32..5.0,
+        ea in 0.05f32..3.0,
+        eb in 0.05f32..3.0,
+        x in -10.0f32..10.0,
+        y in -10.0f32..10.0,
+        d in prop_oneof![Just(1.0f32), Just(1e-6f32), 1e-6f32..=1.0],
+        curve in curve(),
+    ) {
+        let (inner, outer) = (Vec2::new(a, b), Vec2::new(a + ea, b + eb));
+        let q = ray_param(x, y, a, b, d);
+        let r = ray_param(x, y, outer.x, outer.y, d);
+        let paper = 1.0 - curve.step(q, r, 1.0);
+        let ours = soft_clip(Vec2::new(x, y), inner, outer, d, curve);
+        prop_assert!((ours - paper).abs() < 1e-4, "{} vs the paper's {}", ours, paper);
     }
 }

@@ -1,0 +1,8 @@
+//! The `shadowmap` crate's tests, one module per topic.
+
+mod bias;
+mod continuity;
+mod factor;
+mod files;
+mod support;
+mod visibility;

@@ -67,8 +67,11 @@ pub fn beam_ratio(ratio: f32, n: f32) -> f32 {
     // the result goes to 0 without the cosine's rounding (cos of the f32
     // nearest π/2 is −4.4e-8). The clamp guards the last bit anyway.
     let c = (FRAC_PI_2 * (1.0 - r)).sin().clamp(0.0, 1.0);
+    // The common exponents skip powf.
     if n == 1.0 {
         c
+    } else if n == 2.0 {
+        c * c
     } else {
         c.powf(n)
     }

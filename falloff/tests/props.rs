@@ -448,7 +448,11 @@ mod beam {
         }
 
         #[test]
-        fn is_the_normalized_cosine(edge in 1e-2f32..1.5, n in 0.1f32..20.0, t in 0f32..1.0) {
+        fn is_the_normalized_cosine(
+            edge in 1e-2f32..1.5,
+            n in prop_oneof![Just(1.0f32), Just(2.0f32), 0.1f32..20.0],
+            t in 0f32..1.0,
+        ) {
             let theta = t * edge;
             let ratio = f64::from(theta) / f64::from(edge);
             let want = (std::f64::consts::FRAC_PI_2 * ratio).cos().powf(f64::from(n));

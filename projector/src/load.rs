@@ -15,9 +15,10 @@ use std::sync::{Arc, Mutex};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum ColorSpace {
     /// Follow the file (the default): EXR is linear; PNG follows its
-    /// `sRGB` chunk (sRGB) or `gAMA` chunk (1.0: linear; 1/2.2: sRGB;
-    /// any other γ: `linear = stored^(1/γ)`) and is sRGB without either;
-    /// JPEG is sRGB.
+    /// `cICP` chunk (linear or sRGB transfer), else its `sRGB` chunk
+    /// (sRGB), else its `gAMA` chunk (1.0: linear; 1/2.2: sRGB; any other
+    /// γ: `linear = stored^(1/γ)`), and is sRGB without any of them (an
+    /// ICC profile is not interpreted); JPEG is sRGB.
     #[default]
     Auto,
     /// The stored values are linear.
@@ -178,15 +179,48 @@ fn decode_png(bytes: &[u8], color_space: ColorSpace) -> Result<Raw, TextureError
     let transfer = match color_space {
         ColorSpace::Linear => Transfer::Linear,
         ColorSpace::Srgb => Transfer::Srgb,
-        ColorSpace::Auto => match decoder.gamma_value() {
-            Ok(Some(g)) if (g - 1.0).abs() < 1e-3 => Transfer::Linear,
-            Ok(Some(g)) if (g - 1.0 / 2.2).abs() < 0.01 => Transfer::Srgb,
-            Ok(Some(g)) if g.is_finite() && g > 0.0 => Transfer::Power((1.0 / g) as f32),
-            _ => Transfer::Srgb,
-        },
+        ColorSpace::Auto => png_transfer(bytes),
     };
     let img = image::DynamicImage::from_decoder(decoder).map_err(image_error)?;
     from_dynamic(img, transfer)
+}
+
+/// The transfer a PNG declares, from the chunks before its pixel data (the
+/// `image` crate does not pass the `gAMA` value on): `cICP` with linear
+/// (8) or sRGB (13) transfer, else `sRGB`, else `gAMA` (1.0: linear,
+/// 1/2.2: sRGB, other γ: a power law); sRGB when none says otherwise.
+fn png_transfer(bytes: &[u8]) -> Transfer {
+    let mut gamma = None;
+    let mut srgb = false;
+    let mut at = PNG_MAGIC.len();
+    while let Some(head) = bytes.get(at..at + 8) {
+        let len = u32::from_be_bytes([head[0], head[1], head[2], head[3]]) as usize;
+        let kind = &head[4..8];
+        let Some(data) = bytes.get(at + 8..(at + 8).saturating_add(len)) else {
+            break;
+        };
+        match kind {
+            b"IDAT" | b"IEND" => break,
+            b"cICP" if data.len() == 4 && data[1] == 8 => return Transfer::Linear,
+            b"cICP" if data.len() == 4 && data[1] == 13 => return Transfer::Srgb,
+            b"sRGB" => srgb = true,
+            b"gAMA" if data.len() == 4 => {
+                let g = u32::from_be_bytes([data[0], data[1], data[2], data[3]]);
+                if g > 0 {
+                    gamma = Some(f64::from(g) / 100_000.0);
+                }
+            }
+            _ => {}
+        }
+        at = at.saturating_add(12).saturating_add(len);
+    }
+    match gamma {
+        _ if srgb => Transfer::Srgb,
+        Some(g) if (g - 1.0).abs() < 1e-3 => Transfer::Linear,
+        Some(g) if (g - 1.0 / 2.2).abs() < 0.01 => Transfer::Srgb,
+        Some(g) => Transfer::Power((1.0 / g) as f32),
+        None => Transfer::Srgb,
+    }
 }
 
 /// Names for 1–4 channel PNG/JPEG images.

@@ -20,10 +20,10 @@ fn points() -> Vec<Vec2> {
         state ^= state << 5;
         (state >> 8) as f32 / (1u32 << 23) as f32 - 1.0
     };
-    // Over [-4, 4] x [-2, 2]: about a third inside the inner curve, a third
-    // in the edge zone and a third outside, for the shapes below.
+    // Over [-3.5, 3.5] x [-1.75, 1.75]: inside, in the edge zone and
+    // outside the shapes below in the proportions that `clip` prints.
     (0..POINTS)
-        .map(|_| Vec2::new(4.0 * next(), 2.0 * next()))
+        .map(|_| Vec2::new(3.5 * next(), 1.75 * next()))
         .collect()
 }
 
@@ -42,11 +42,37 @@ fn clip(c: &mut Criterion) {
         ("rect_d0", 0.0),
     ] {
         let shape = Superellipse::new(2.5, 1.2, edges, d, EdgeCurve::Smoothstep).unwrap();
+        let inside = pts.iter().filter(|&&p| shape.clip(p) == 1.0).count();
+        let outside = pts.iter().filter(|&&p| shape.clip(p) == 0.0).count();
+        let pct = |n: usize| 100 * n / POINTS;
+        eprintln!(
+            "{name}: {}% inside, {}% in the edge zone, {}% outside",
+            pct(inside),
+            pct(POINTS - inside - outside),
+            pct(outside)
+        );
         group.bench_function(name, |b| {
             let mut i = 0;
             b.iter(|| {
                 i = (i + 1) & (POINTS - 1);
                 black_box(shape).clip(black_box(pts[i]))
+            });
+        });
+        // The same shape over points of its edge zone only: the full
+        // computation, with no early answer.
+        let edge: Vec<Vec2> = pts
+            .iter()
+            .copied()
+            .filter(|&p| {
+                let c = shape.clip(p);
+                c > 0.0 && c < 1.0
+            })
+            .collect();
+        group.bench_function(format!("{name}_edge_zone"), |b| {
+            let mut i = 0;
+            b.iter(|| {
+                i = (i + 1) % edge.len();
+                black_box(shape).clip(black_box(edge[i]))
             });
         });
     }

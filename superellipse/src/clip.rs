@@ -44,15 +44,17 @@ use crate::ray::gauge;
 /// whenever the edges are proportional to the radii.
 ///
 /// The result is in `[0, 1]`, exactly 1 at the centre and strictly inside
-/// the inner curve, exactly 0 on or outside the outer curve (a zero edge is
-/// a hard step: the curve itself is outside), non-increasing along every ray
+/// the inner curve, exactly 0 outside the outer curve (with a zero edge the
+/// step is hard and the curve itself counts as outside), non-increasing
+/// along every ray
 /// from the centre, and continuous when the inner radii are positive. (With
 /// a zero inner radius and `d > 0` the inner curve is a segment on the
 /// other axis; the segment itself gets 1 while points beside it fall off
 /// radially from the centre.)
 ///
-/// A NaN coordinate, a negative radius or a negative `d` give NaN; radii
-/// that do not nest (`A < a`) give a hard step at the inner curve.
+/// A NaN coordinate, a negative radius or a negative `d` give NaN. Radii
+/// that do not nest (`A < a`) still give 1 inside both curves and 0 outside
+/// both, and a value in `[0, 1]` between them.
 ///
 /// See also [`Superellipse::clip`](crate::Superellipse::clip), which picks
 /// the outer radii per quadrant for asymmetric edges.

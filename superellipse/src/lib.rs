@@ -16,13 +16,12 @@
 //! the power `2/d`: for a rounded rectangle of `d = 0.05` with radii and
 //! coordinates around 10 that is already beyond `f32`, and near the
 //! rectangle it overflows or underflows for almost every point. We factor
-//! out the
-//! larger of the two axis ratios, `m = max(|Px|/a, |Py|/b)`, and write the
-//! superellipse norm as `m·(1 + (s/m)^(2/d))^(d/2)` with `s` the smaller
-//! ratio: now the only large power is of a number in `[0, 1]`, which can
-//! only underflow, and to the right limit, so the formula holds from `d = 1`
-//! down to `d = 1e-6` and beyond, and `d = 0` is simply the max-norm of the
-//! rectangle. [`soft_clip`] goes one step further and measures each ray by
+//! out the larger of the two axis ratios, `m = max(|Px|/a, |Py|/b)`, and
+//! write the superellipse norm as `m·(1 + (s/m)^(2/d))^(d/2)` with `s` the
+//! smaller ratio: now the only large power is of a number in `[0, 1]`, which
+//! can only underflow, and to the right limit, so the formula holds from
+//! `d = 1` down to `d = 1e-6` and beyond, and `d = 0` is simply the max-norm
+//! of the rectangle. [`soft_clip`] goes one step further and measures each ray by
 //! its coordinate on the outer curve's major axis, in which the crossings are
 //! a radius divided by the rounding factor; on the axes they are then
 //! exactly the radii, so the round formula and the paper's separate

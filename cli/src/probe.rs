@@ -21,6 +21,10 @@ Factors (each in [0, 1] unless noted; 1 when the light does not use the feature)
   cuton, cutoff  near/far truncation along the light's axis
   shape          the soft superellipse pyramid (appendix A)
   blockers       product of the blockers' [r, g, b] factors
+  cookies        product of the cookies' mattes
+  slides         product of the slides' [r, g, b] filters
+  noise          product of the noise factors [r, g, b] (can exceed 1)
+  shadow         product of the shadows' [r, g, b] factors (1 = lit)
   falloff        distance falloff relative to the nominal intensity, I(d)/K
                  (above 1 inside the canonical distance, up to M/K)
   beam           beam distribution
@@ -128,8 +132,8 @@ fn compile<'a>(
         if only.is_some_and(|n| n != d.name) {
             continue;
         }
-        let light =
-            Light::compile(d, &doc.blockers).map_err(|e| miette!("{}: {e}", scene_context(doc)))?;
+        let light = Light::compile_with(d, &resources)
+            .map_err(|e| miette!("{}: {e}", scene_context(doc)))?;
         out.push((d, light));
     }
     if let Some(name) = only {
@@ -174,6 +178,10 @@ fn report(
                     "cutoff": f.cutoff,
                     "shape": f.shape,
                     "blockers": arr(f.blockers),
+                    "cookies": f.cookies,
+                    "slides": arr(f.slides),
+                    "noise": arr(f.noise),
+                    "shadow": arr(f.shadow),
                     "falloff": f.falloff,
                     "beam": f.beam,
                 },
@@ -241,6 +249,14 @@ fn print_text(v: &Value) {
             fmt3(&f["blockers"]),
             fmt1(&f["falloff"]),
             fmt1(&f["beam"]),
+        );
+        println!(
+            "  {:<12} cookies {}  slides {}  noise {}  shadow {}",
+            "",
+            fmt1(&f["cookies"]),
+            fmt3(&f["slides"]),
+            fmt3(&f["noise"]),
+            fmt3(&f["shadow"]),
         );
     }
 }

@@ -4,8 +4,11 @@
 
 pub mod light;
 pub mod params;
+pub mod resources;
 pub mod rig;
 pub mod select;
 
-pub use light::{Factors, Illumination, Light, LightError, Probe};
+pub use light::{shadow_camera, window_frame, Factors, Illumination, Light, LightError, Probe};
 pub use params::*;
+pub use projector::ImageCache;
+pub use resources::{NoOcclusion, Occluder, Resources, ShadowTarget};

@@ -18,13 +18,16 @@
 //! attenuation reaches zero.
 
 use crate::params::{
-    BlockerDesc, BlockerParams, BlockerSource, LightDesc, LightParams, Placement, Rays,
-    ShapeParams, SideEdges,
+    BlockerDesc, BlockerParams, BlockerSource, LightDesc, LightParams, Placement, Rays, ShadowDesc,
+    ShadowMethod, ShapeParams, SideEdges, TextureDesc, TextureKind,
 };
+use crate::resources::{frame_of, NoOcclusion, Occluder, Resources, ShadowTarget};
 use falloff::{CutOnOff, DistanceFalloff, EdgeCurve};
 use glam::{Vec2, Vec3};
-use projector::Frame;
+use projector::{Blur, Cookie, Frame, Noise, Projection, Slide};
+use shadowmap::{DepthMap, ShadowFilter};
 use std::f32::consts::FRAC_PI_2;
+use std::sync::Arc;
 use superellipse::{Edges, Superellipse};
 
 /// What a light delivers at a point: Fig. 24's "color and direction of the
@@ -60,6 +63,16 @@ pub struct Factors {
     /// Product of all blockers' RGB factors, each channel in [0, 1]
     /// (when blocker colors are <= 1).
     pub blockers: Vec3,
+    /// Product of all cookies' factors, in [0, 1].
+    pub cookies: f32,
+    /// Product of all slides' RGB filters.
+    pub slides: Vec3,
+    /// Product of all noise factors (RGB; equal channels in intensity
+    /// mode), >= 0.
+    pub noise: Vec3,
+    /// Product of all shadows' RGB factors (translucent and colored
+    /// shadows), each channel in [0, 1] for colors <= 1.
+    pub shadow: Vec3,
     /// Distance falloff relative to the nominal intensity, I(d)/K, in
     /// [0, max(M/K, 1)].
     pub falloff: f32,
@@ -324,6 +337,36 @@ impl Blocker {
     }
 }
 
+/// A compiled shadow-map stage.
+#[derive(Clone, Debug)]
+struct MapShadow {
+    map: Arc<DepthMap>,
+    filter: ShadowFilter,
+    density: f32,
+    color: Vec3,
+}
+
+/// A compiled ray-traced shadow stage.
+#[derive(Clone, Copy, Debug)]
+struct RayShadow {
+    index: usize,
+    target: Source,
+    density: f32,
+    color: Vec3,
+}
+
+impl RayShadow {
+    #[inline]
+    fn factor<O: Occluder + ?Sized>(&self, p: Vec3, occ: &O) -> Vec3 {
+        let target = match self.target {
+            Source::Point(o) => ShadowTarget::Point(o),
+            Source::Direction(d) => ShadowTarget::Direction(d),
+        };
+        let v = occ.visibility(self.index, p, target).clamp(0.0, 1.0);
+        shadowmap::shadow_factor(v, self.density, self.color)
+    }
+}
+
 /// One compiled stage of Fig. 24.
 #[derive(Clone, Debug)]
 enum Stage {
@@ -333,6 +376,16 @@ enum Stage {
     Shape,
     /// A blocker (index into `Light::blockers`).
     Blocker(usize),
+    /// A cookie: multiplies the attenuation.
+    Cookie(Box<Cookie>),
+    /// A slide: filters the color.
+    Slide(Box<Slide>),
+    /// Noise, mixed in by `intensity`.
+    Noise(Box<Noise>, f32),
+    /// A shadow-map lookup.
+    ShadowMap(Box<MapShadow>),
+    /// A ray-traced shadow, answered by the caller's [`Occluder`].
+    ShadowRay(RayShadow),
     /// Distance falloff (light-space distance, or z for parallel rays).
     Falloff(DistanceFalloff),
     /// Beam distribution with exponent n > 0.
@@ -372,27 +425,34 @@ pub struct Light {
 }
 
 impl Light {
-    /// Compiles a light from its description and the document's blockers.
+    /// Compiles a light from its description and the document's blockers
+    /// (no textures or shadows: see [`Light::compile_with`]).
     ///
     /// # Errors
-    /// [`LightError`] when the placement is degenerate, a blocker is
-    /// missing or malformed, a parameter is out of range, or the
-    /// `intensity_at` point receives no light.
+    /// As [`Light::compile_with`].
     pub fn compile(desc: &LightDesc, blockers: &[BlockerDesc]) -> Result<Self, LightError> {
+        Self::compile_with(desc, &Resources::blockers(blockers))
+    }
+
+    /// Compiles a light with everything it may reference: blockers,
+    /// textures (their images loaded through the resources' cache) and
+    /// shadows (maps built beforehand, or ray-traced).
+    ///
+    /// # Errors
+    /// [`LightError`] when the placement is degenerate, a referenced
+    /// blocker, texture or shadow is missing or malformed, an image cannot
+    /// be loaded (the message names the file), a map shadow has no map, a
+    /// parameter is out of range, or the `intensity_at` point receives no
+    /// light.
+    pub fn compile_with(desc: &LightDesc, res: &Resources<'_>) -> Result<Self, LightError> {
+        let blockers = res.blockers;
         let name = &desc.name;
         let invalid = |what: String| LightError::Invalid {
             light: name.clone(),
             what,
         };
         let p: &LightParams = &desc.params;
-        let frame = match p.placement {
-            Placement::LookAt { from, to, up } => Frame::look_at(from, to, up),
-            Placement::Matrix(m) => Frame::from_matrix(m),
-        }
-        .map_err(|e| LightError::Placement {
-            light: name.clone(),
-            what: e.to_string(),
-        })?;
+        let frame = window_frame(desc)?;
         let (rays, parallel) = match p.rays {
             Rays::Radial => (Source::Point(frame.origin()), false),
             Rays::Parallel => (Source::Direction(frame.axis()), true),
@@ -450,6 +510,36 @@ impl Light {
                 .map_err(|e| invalid(format!("blocker `{b}`: {e}")))?;
             stages.push(Stage::Blocker(compiled_blockers.len()));
             compiled_blockers.push(blocker);
+        }
+        // Cookies, then slides, then noise (Fig. 24's order), each in the
+        // order the light lists them.
+        let mut cookies = Vec::new();
+        let mut slides = Vec::new();
+        let mut noises = Vec::new();
+        for t in &desc.textures {
+            let Some(td) = res.textures.iter().find(|x| &x.name == t) else {
+                return Err(invalid(format!("no texture named `{t}`")));
+            };
+            match texture_stage(td, &frame, res)
+                .map_err(|e| invalid(format!("texture `{t}`: {e}")))?
+            {
+                s @ Stage::Cookie(_) => cookies.push(s),
+                s @ Stage::Slide(_) => slides.push(s),
+                s => noises.push(s),
+            }
+        }
+        stages.extend(cookies);
+        stages.extend(slides);
+        stages.extend(noises);
+        // Shadows: each referenced volume of darkness.
+        for sname in &desc.shadows {
+            let Some(index) = res.shadows.iter().position(|x| &x.name == sname) else {
+                return Err(invalid(format!("no shadow named `{sname}`")));
+            };
+            let sd = &res.shadows[index];
+            let stage = shadow_stage(sd, index, &frame, rays, res)
+                .map_err(|e| invalid(format!("shadow `{sname}`: {e}")))?;
+            stages.push(stage);
         }
         // Intensity dropoff.
         if p.falloff > 0.0 && p.intensity > 0.0 {
@@ -517,10 +607,18 @@ impl Light {
 
     /// The light arriving at world point `p`, or `None` when nothing
     /// arrives (the attenuation reached 0, the light is disabled or dark,
-    /// or `p` is the apex of a radial light).
+    /// or `p` is the apex of a radial light). Ray-traced shadows count as
+    /// lit here: see [`Light::illuminate_with`].
     #[inline]
     #[must_use]
     pub fn illuminate(&self, p: Vec3) -> Option<Illumination> {
+        self.illuminate_with(p, &NoOcclusion)
+    }
+
+    /// [`Light::illuminate`], with ray-traced shadows answered by `occ`.
+    #[inline]
+    #[must_use]
+    pub fn illuminate_with<O: Occluder + ?Sized>(&self, p: Vec3, occ: &O) -> Option<Illumination> {
         if !self.enabled {
             return None;
         }
@@ -533,6 +631,11 @@ impl Light {
                 Stage::Cut(c) => atten *= c.eval(l.z),
                 Stage::Shape => atten *= self.shape_factor(l),
                 Stage::Blocker(i) => filter *= self.blockers[*i].factor(p),
+                Stage::Cookie(c) => atten *= c.factor(p, &self.frame),
+                Stage::Slide(s) => filter *= s.filter(p, &self.frame),
+                Stage::Noise(n, k) => filter *= mix(n.factor(p, &self.frame), *k),
+                Stage::ShadowMap(m) => filter *= m.factor(p),
+                Stage::ShadowRay(r) => filter *= r.factor(p, occ),
                 Stage::Falloff(f) => atten *= f.factor(self.falloff_distance(l)),
                 Stage::Beam(n) => atten *= self.beam_factor(l, *n),
             }
@@ -556,12 +659,22 @@ impl Light {
     /// arrives (the same color as [`Light::illuminate`]).
     #[must_use]
     pub fn probe(&self, p: Vec3) -> Probe {
+        self.probe_with(p, &NoOcclusion)
+    }
+
+    /// [`Light::probe`], with ray-traced shadows answered by `occ`.
+    #[must_use]
+    pub fn probe_with<O: Occluder + ?Sized>(&self, p: Vec3, occ: &O) -> Probe {
         let l = self.frame.to_local(p);
         let mut f = Factors {
             cuton: 1.0,
             cutoff: 1.0,
             shape: 1.0,
             blockers: Vec3::ONE,
+            cookies: 1.0,
+            slides: Vec3::ONE,
+            noise: Vec3::ONE,
+            shadow: Vec3::ONE,
             falloff: 1.0,
             beam: 1.0,
         };
@@ -573,17 +686,23 @@ impl Light {
                 }
                 Stage::Shape => f.shape = self.shape_factor(l),
                 Stage::Blocker(i) => f.blockers *= self.blockers[*i].factor(p),
+                Stage::Cookie(c) => f.cookies *= c.factor(p, &self.frame),
+                Stage::Slide(s) => f.slides *= s.filter(p, &self.frame),
+                Stage::Noise(n, k) => f.noise *= mix(n.factor(p, &self.frame), *k),
+                Stage::ShadowMap(m) => f.shadow *= m.factor(p),
+                Stage::ShadowRay(r) => f.shadow *= r.factor(p, occ),
                 Stage::Falloff(x) => f.falloff = x.factor(self.falloff_distance(l)),
                 Stage::Beam(n) => f.beam = self.beam_factor(l, *n),
             }
         }
         let (to_light, distance) = self.direction(p).unwrap_or((Vec3::ZERO, 0.0));
-        let atten = f.cuton * f.cutoff * f.shape * f.falloff * f.beam;
+        let atten = f.cuton * f.cutoff * f.shape * f.cookies * f.falloff * f.beam;
+        let filter = f.blockers * f.slides * f.noise * f.shadow;
         let lit = self.enabled && distance > 0.0;
-        let (color, ultraviolet) = if lit && atten > 0.0 && f.blockers.max_element() > 0.0 {
+        let (color, ultraviolet) = if lit && atten > 0.0 && filter.max_element() > 0.0 {
             (
-                self.intensity * f.blockers * atten,
-                self.ultraviolet * atten * f.blockers.element_sum() / 3.0,
+                self.intensity * filter * atten,
+                self.ultraviolet * atten * filter.element_sum() / 3.0,
             )
         } else {
             (Vec3::ZERO, 0.0)
@@ -737,5 +856,206 @@ fn check_nonneg(light: &str, key: &str, v: f32) -> Result<(), LightError> {
             light: light.to_string(),
             what: format!("`{key}` must be finite and >= 0, got {v}"),
         })
+    }
+}
+
+/// Mixes a factor toward 1 by `intensity` in [0, 1].
+#[inline]
+fn mix(f: Vec3, intensity: f32) -> Vec3 {
+    Vec3::ONE + intensity * (f - Vec3::ONE)
+}
+
+impl MapShadow {
+    #[inline]
+    fn factor(&self, p: Vec3) -> Vec3 {
+        let v = self.map.visibility(p, &self.filter);
+        shadowmap::shadow_factor(v, self.density, self.color)
+    }
+}
+
+/// The light's frame with its window: the frame textures project through
+/// by default and the default shadow camera of the shadows it references
+/// first. Perspective with the outer extents of the shape's section on
+/// z = 1 and its shear; parallel with the lamp face's outer extents for a
+/// parallel-sided shape; perspective 1 × 1 (90 degrees) for a shapeless
+/// light.
+///
+/// # Errors
+/// [`LightError::Placement`] when the placement is degenerate.
+pub fn window_frame(desc: &LightDesc) -> Result<Frame, LightError> {
+    let p = &desc.params;
+    let placement_error = |e: projector::FrameError| LightError::Placement {
+        light: desc.name.clone(),
+        what: e.to_string(),
+    };
+    let frame = match p.placement {
+        Placement::LookAt { from, to, up } => Frame::look_at(from, to, up),
+        Placement::Matrix(m) => Frame::from_matrix(m),
+    }
+    .map_err(placement_error)?;
+    let (projection, half, shear) = match &p.shape {
+        None => (Projection::Perspective, Vec2::ONE, Vec2::ZERO),
+        Some(s) => {
+            let slope = Vec2::new(
+                s.width + s.edges.left.max(s.edges.right),
+                s.height + s.edges.top.max(s.edges.bottom),
+            );
+            let lamp = Vec2::new(
+                s.lamp_width + s.lamp_edges.left.max(s.lamp_edges.right),
+                s.lamp_height + s.lamp_edges.top.max(s.lamp_edges.bottom),
+            );
+            if slope.min_element() <= 0.0 && lamp.min_element() > 0.0 {
+                (Projection::Parallel, lamp, s.shear)
+            } else {
+                (Projection::Perspective, slope, s.shear)
+            }
+        }
+    };
+    frame
+        .with_window(projection, half.max(Vec2::splat(1e-6)))
+        .map(|f| f.with_shear(shear))
+        .map_err(placement_error)
+}
+
+/// The camera of a shadow: its own frame when it has one (a cheated
+/// shadow), else `light_window` — the [`window_frame`] of the first light
+/// that references it. A map seen from a shapeless light needs a camera of
+/// its own (a single map cannot see all of space).
+///
+/// # Errors
+/// A message when the camera is degenerate or missing.
+pub fn shadow_camera(shadow: &ShadowDesc, light_window: &Frame) -> Result<Frame, String> {
+    match &shadow.camera {
+        Some(c) => frame_of(c, light_window),
+        None => Ok(*light_window),
+    }
+}
+
+fn texture_stage(td: &TextureDesc, light: &Frame, res: &Resources<'_>) -> Result<Stage, String> {
+    let own = td.frame.as_ref().map(|f| frame_of(f, light)).transpose()?;
+    let blur = Blur::new(td.near_blur, td.near_depth, td.far_blur, td.far_depth)
+        .map_err(|e| e.to_string())?;
+    let load = |file: &std::path::Path| {
+        let cache = res
+            .images
+            .ok_or_else(|| format!("cannot load {}: no image cache", file.display()))?;
+        cache.load(file, td.color_space).map_err(|e| e.to_string())
+    };
+    let e = |e: projector::TextureError| e.to_string();
+    Ok(match &td.kind {
+        TextureKind::Cookie {
+            file,
+            channel,
+            invert,
+        } => {
+            let mut c = Cookie::new(load(file)?, channel.clone())
+                .map_err(e)?
+                .with_invert(*invert)
+                .with_intensity(td.intensity)
+                .map_err(e)?
+                .with_wrap(td.wrap)
+                .with_scale(td.scale)
+                .map_err(e)?
+                .with_offset(td.offset)
+                .map_err(e)?
+                .with_blur(blur);
+            if let Some(f) = own {
+                c = c.with_frame(f);
+            }
+            Stage::Cookie(Box::new(c))
+        }
+        TextureKind::Slide { file } => {
+            let mut s = Slide::new(load(file)?)
+                .map_err(e)?
+                .with_intensity(td.intensity)
+                .map_err(e)?
+                .with_wrap(td.wrap)
+                .with_scale(td.scale)
+                .map_err(e)?
+                .with_offset(td.offset)
+                .map_err(e)?
+                .with_blur(blur);
+            if let Some(f) = own {
+                s = s.with_frame(f);
+            }
+            Stage::Slide(Box::new(s))
+        }
+        TextureKind::Noise {
+            amplitude,
+            frequency,
+            offset,
+            octaves,
+            seed,
+            mode,
+        } => {
+            let mut n = Noise::new(*mode, *seed)
+                .with_amplitude(*amplitude)
+                .map_err(e)?
+                .with_frequency(*frequency)
+                .map_err(e)?
+                .with_offset(*offset + td.offset)
+                .map_err(e)?
+                .with_octaves(*octaves)
+                .map_err(e)?;
+            if let Some(f) = own {
+                n = n.with_frame(f);
+            }
+            Stage::Noise(Box::new(n), td.intensity.clamp(0.0, 1.0))
+        }
+    })
+}
+
+fn shadow_stage(
+    sd: &ShadowDesc,
+    index: usize,
+    light: &Frame,
+    rays: Source,
+    res: &Resources<'_>,
+) -> Result<Stage, String> {
+    match &sd.method {
+        ShadowMethod::Map {
+            blur,
+            samples,
+            bias,
+            slope_bias,
+            ..
+        } => {
+            let map = res
+                .maps
+                .get(index)
+                .and_then(Option::as_ref)
+                .ok_or_else(|| "its depth map has not been built".to_string())?;
+            let filter = ShadowFilter {
+                blur: *blur,
+                samples: *samples,
+                bias: *bias,
+                slope_bias: *slope_bias,
+            };
+            filter.validate().map_err(|e| e.to_string())?;
+            Ok(Stage::ShadowMap(Box::new(MapShadow {
+                map: Arc::clone(map),
+                filter,
+                density: sd.density,
+                color: sd.color,
+            })))
+        }
+        ShadowMethod::Raytraced { .. } => {
+            let target = match &sd.camera {
+                None => rays,
+                Some(c) => {
+                    let f = frame_of(c, light)?;
+                    match f.projection() {
+                        Projection::Perspective => Source::Point(f.origin()),
+                        Projection::Parallel => Source::Direction(f.axis()),
+                    }
+                }
+            };
+            Ok(Stage::ShadowRay(RayShadow {
+                index,
+                target,
+                density: sd.density,
+                color: sd.color,
+            }))
+        }
     }
 }

@@ -154,7 +154,8 @@ pub fn norm(px: f32, py: f32, a: f32, b: f32, d: f32) -> f32 {
 ///   segment `|y| <= b` on the y axis); a point with `Px = 0` is measured by
 ///   `|Py|/b` alone, `q = b / |Py|`. That is, `0/0` is taken as 0. The same
 ///   for `b = 0`.
-/// * NaN in any argument, a negative radius or a negative `d` give NaN.
+/// * NaN in any argument, a negative radius or a negative `d` give NaN; so
+///   does an infinite coordinate over an infinite radius.
 /// * When the true `q` is beyond the range of `f32` it comes out as `+inf`
 ///   or `0`.
 ///
@@ -238,6 +239,9 @@ mod tests {
         assert!(ray_param(0.0, 1.0, -1.0, 1.0, 1.0).is_nan());
         assert!(ray_param(1.0, 1.0, 1.0, 1.0, -0.5).is_nan());
         assert!(ray_param(1.0, 1.0, 1.0, 1.0, f32::NAN).is_nan());
+        assert!(ray_param(f32::INFINITY, 1.0, f32::INFINITY, 1.0, 1.0).is_nan());
+        // An infinite radius with a finite coordinate is just a zero ratio.
+        assert_eq!(ray_param(5.0, 2.0, f32::INFINITY, 1.0, 0.5), 0.5);
     }
 
     #[test]

@@ -157,10 +157,14 @@ impl DepthMap {
     /// square footprint `filter.blur · width` texels wide, centred on it,
     /// each compare the point's depth minus the bias ([`ShadowFilter`]'s
     /// bias rule) with the stored depths of the 4 nearest texels and
-    /// interpolate the 0/1 *results* bilinearly; the taps are averaged. For
-    /// a fixed depth of the point the result is therefore continuous in its
-    /// position, with slope at most 1 per texel along each map axis (the
-    /// depth test itself is a step in the point's depth).
+    /// interpolate the 0/1 *results* bilinearly; the taps are averaged. So
+    /// while the comparisons do not change, the result is continuous in the
+    /// point's position, changing by at most 1 per texel moved along each
+    /// map axis, across texel boundaries and the window's edges. The
+    /// comparisons themselves are steps in the point's depth, and the slope
+    /// term of the bias is measured at the nearest texel, so it can step
+    /// when that texel changes; both matter only for points within the bias
+    /// of a stored surface.
     ///
     /// Points behind a perspective frame's apex (z <= 0), and points whose
     /// footprint lies wholly outside the window, are lit (1): texels beyond
@@ -194,14 +198,48 @@ impl DepthMap {
             bias += f.slope_bias * self.slope_near(u, v) * (half + 1.0);
         }
         let z = local.z - bias;
+        // With a texel of slack around the footprint's reach, every tap's
+        // 4 texels are inside the map: no edge tests.
+        let inside =
+            u - half >= 1.0 && u + half <= w - 2.0 && v - half >= 1.0 && v + half <= h - 2.0;
         if half == 0.0 || f.samples == 1 {
-            return self.tap(u, v, z).clamp(0.0, 1.0);
+            let t = if inside {
+                self.tap_inside(u, v, z)
+            } else {
+                self.tap(u, v, z)
+            };
+            return t.clamp(0.0, 1.0);
         }
-        let sum: f32 = taps(f.samples)
-            .iter()
-            .map(|&o| self.tap(u + o.x * side, v + o.y * side, z))
-            .sum();
+        let pattern = taps(f.samples);
+        let sum: f32 = if inside {
+            pattern
+                .iter()
+                .map(|&o| self.tap_inside(u + o.x * side, v + o.y * side, z))
+                .sum()
+        } else {
+            pattern
+                .iter()
+                .map(|&o| self.tap(u + o.x * side, v + o.y * side, z))
+                .sum()
+        };
         (sum / f.samples as f32).clamp(0.0, 1.0)
+    }
+
+    /// [`DepthMap::tap`] for `(u, v)` at least 1 texel inside the map's
+    /// texel centres on every side, so that all 4 texels exist.
+    #[inline]
+    fn tap_inside(&self, u: f32, v: f32, z: f32) -> f32 {
+        // u, v >= 0: truncation is the floor (and avoids a libm call).
+        let (x, y) = (u as usize, v as usize);
+        let (ax, ay) = (u - x as f32, v - y as f32);
+        let w = self.width() as usize;
+        let i = y * w + x;
+        let (top, bottom) = (&self.depths()[i..i + 2], &self.depths()[i + w..i + w + 2]);
+        let lit = |d: f32| f32::from(u8::from(z <= d));
+        let lerp = |a: f32, b: f32, t: f32| a + (b - a) * t;
+        let top = lerp(lit(top[0]), lit(top[1]), ax);
+        let bottom = lerp(lit(bottom[0]), lit(bottom[1]), ax);
+        lerp(top, bottom, ay)
     }
 
     /// 1 when texel `(x, y)` does not shadow depth `z` (or lies outside the
@@ -237,8 +275,9 @@ impl DepthMap {
     /// nearest `(u, v)`, clamped into the map (see [`ShadowFilter`]).
     fn slope_near(&self, u: f32, v: f32) -> f32 {
         let (w, h) = (self.width() as i64, self.height() as i64);
-        let x = (u.round() as i64).clamp(0, w - 1);
-        let y = (v.round() as i64).clamp(0, h - 1);
+        // Clamped to the map first, so truncation rounds (no libm call).
+        let x = ((u.clamp(0.0, (w - 1) as f32) + 0.5) as i64).min(w - 1);
+        let y = ((v.clamp(0.0, (h - 1) as f32) + 0.5) as i64).min(h - 1);
         let at = |x: i64, y: i64| -> Option<f32> {
             (x >= 0 && y >= 0 && x < w && y < h).then(|| self.depths()[(y * w + x) as usize])
         };
@@ -291,6 +330,30 @@ mod tests {
                 cells[r * cols + c] += 1;
             }
             assert!(cells.iter().all(|&c| c == 1), "{cols}x{rows}: {cells:?}");
+        }
+    }
+
+    #[test]
+    fn the_inside_tap_agrees_with_the_general_one() {
+        let frame = projector::Frame::look_at(Vec3::ZERO, Vec3::Z, Vec3::Y).unwrap();
+        let mut state = 7u32;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 17;
+            state ^= state << 5;
+            (state >> 8) as f32 / (1u32 << 24) as f32
+        };
+        let map = DepthMap::from_fn(frame, 13, 9, |_, _| {
+            if next() < 0.3 {
+                f32::INFINITY
+            } else {
+                2.0 + next()
+            }
+        })
+        .unwrap();
+        for _ in 0..10_000 {
+            let (u, v, z) = (next() * 11.0, next() * 7.0, 2.0 + next());
+            assert_eq!(map.tap_inside(u, v, z), map.tap(u, v, z), "{u} {v} {z}");
         }
     }
 

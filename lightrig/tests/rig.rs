@@ -573,7 +573,12 @@ mod errors {
         assert_eq!(e.kind(), ErrorKind::UnknownKey);
         assert_eq!(
             e.help(),
-            Some("`density` is a key of [[blocker]], not of [[light]]")
+            Some("`density` is a key of [fog] or [[blocker]] or [[shadow]], not of [[light]]")
+        );
+        let e = fail("[[texture]]\nname = \"t\"\nkind = \"noise\"\nresolution = 64\n");
+        assert_eq!(
+            e.help(),
+            Some("`resolution` is a key of [[shadow]], not of [[texture]]")
         );
         // Not a typo of a light key: no false "did you mean `rays`?".
         let e = fail("[[light]]\nname = \"key\"\nradius = 2\n");
@@ -1407,6 +1412,156 @@ mod includes {
     }
 
     #[test]
+    fn shadows_textures_and_fog_merge_across_includes() {
+        let dir = scratch("shadows");
+        std::fs::create_dir_all(dir.join("lib")).unwrap();
+        write(
+            &dir,
+            "lib/base.rig",
+            r#"
+            [fog]
+            density = 0.1
+            phase = "henyey-greenstein"
+            g = 0.3
+            height_base = 0
+            height_rate = 1
+            [[shadow]]
+            name = "key_shadow"
+            resolution = 512
+            blur = 0.01
+            from = [0, 5, 0]
+            to = [0, 0, 0]
+            width = 0.5
+            height = 0.4
+            [[shadow]]
+            name = "soft"
+            resolution = 256
+            samples = 8
+            [[texture]]
+            name = "leaves"
+            kind = "cookie"
+            file = "mattes/leaves.png"
+            channel = "a"
+            [[texture]]
+            name = "gobo"
+            kind = "slide"
+            file = "gobo.png"
+            "#,
+        );
+        let shot = write(
+            &dir,
+            "shot.rig",
+            r#"
+            include = "lib/base.rig"
+            [fog]
+            phase = "isotropic"   # drops the included g
+            step_length = 0.5
+            [[shadow]]
+            name = "key_shadow"
+            resolution = 2048
+            angle = 30            # drops the included width and height
+            [[shadow]]
+            name = "soft"
+            method = "raytraced"  # drops the included resolution
+            soft_radius = 0.2
+            [[texture]]
+            name = "gobo"
+            intensity = 0.5
+            [[texture]]
+            name = "leaves"
+            kind = "noise"        # drops the included file and channel
+            [[light]]
+            name = "key"
+            shadows = ["key_shadow", "soft"]
+            textures = ["leaves", "gobo"]
+            "#,
+        );
+        let doc = rig::load(&shot).unwrap_or_else(|e| panic!("{e}"));
+        let fog = doc.fog.as_ref().unwrap();
+        assert_eq!(fog.density, 0.1, "kept from base");
+        assert_eq!(fog.phase, FogPhase::Isotropic);
+        assert_eq!(fog.step_length, 0.5);
+        assert_eq!(fog.height_falloff, Some((0.0, 1.0)));
+        let key = &doc.shadows[0];
+        let ShadowMethod::Map {
+            resolution, blur, ..
+        } = key.method
+        else {
+            panic!("{key:?}")
+        };
+        assert_eq!(resolution, 2048, "overridden");
+        assert_eq!(blur, 0.01, "kept from base");
+        let camera = key.camera.as_ref().unwrap();
+        assert_eq!(
+            camera.placement,
+            Placement::LookAt {
+                from: Vec3::new(0.0, 5.0, 0.0),
+                to: Vec3::ZERO,
+                up: Vec3::NEG_Z
+            }
+        );
+        let half = camera.half_size.unwrap();
+        assert!(close(half.x, 30f32.to_radians().tan()) && half.x == half.y);
+        assert_eq!(
+            doc.shadows[1].method,
+            ShadowMethod::Raytraced {
+                soft_radius: 0.2,
+                samples: 8,
+                bias: 1e-3
+            }
+        );
+        let names: Vec<&str> = doc.textures.iter().map(|t| t.name.as_str()).collect();
+        assert_eq!(names, ["leaves", "gobo"], "order of first definition");
+        assert!(matches!(doc.textures[0].kind, TextureKind::Noise { .. }));
+        assert_eq!(doc.textures[0].wrap, Wrap::Repeat, "the noise default");
+        // The slide's file resolves against the folder of the file that
+        // names it.
+        assert_eq!(
+            doc.textures[1].kind,
+            TextureKind::Slide {
+                file: dir.join("lib").join("gobo.png")
+            }
+        );
+        assert_eq!(doc.textures[1].intensity, 0.5);
+        assert_eq!(doc.lights[0].shadows, ["key_shadow", "soft"]);
+        assert_eq!(doc.lights[0].textures, ["leaves", "gobo"]);
+        // Without the method override, the raytraced key meets the map's.
+        write(
+            &dir,
+            "shot.rig",
+            "include = \"lib/base.rig\"\n[[shadow]]\nname = \"soft\"\nsoft_radius = 0.2\n",
+        );
+        let e = rig::load(&shot).unwrap_err();
+        check(
+            &e,
+            ErrorKind::Conflict,
+            4,
+            1,
+            "[[shadow]] \"soft\" → soft_radius",
+            "method = \"map\" (the default)",
+        );
+        assert_eq!(e.file(), Some(shot.as_path()));
+        // An error in the included shadow names the included file.
+        write(
+            &dir,
+            "lib/base.rig",
+            "[[shadow]]\nname = \"s\"\nsamples = 0\n",
+        );
+        write(&dir, "shot.rig", "include = \"lib/base.rig\"\n");
+        let e = rig::load(&shot).unwrap_err();
+        check(
+            &e,
+            ErrorKind::OutOfRange,
+            3,
+            11,
+            "[[shadow]] \"s\" → samples",
+            "must be in 1..=256",
+        );
+        assert_eq!(e.file(), Some(dir.join("lib/base.rig").as_path()));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
     fn missing_include_points_at_its_name() {
         let e = fail("include = [\"no/such/file.rig\"]\n");
         check(&e, ErrorKind::Io, 1, 12, "include[0]", "cannot read");
@@ -1431,6 +1586,50 @@ mod fuzz {
     use proptest::prelude::*;
 
     const PROBE: &str = include_str!("../../examples/probe.rig");
+
+    /// Every new table, with most of its keys.
+    const TABLES: &str = r#"
+[fog]
+density = 0.1
+phase = "henyey-greenstein"
+g = 0.3
+height_base = 0
+height_rate = 0.5
+[[shadow]]
+name = "s"
+method = "map"
+resolution = 512
+samples = 4
+file = "maps/s.exr"
+from = [0, 5, 0]
+to = [0, 0, 0]
+width = 0.5
+height = 0.5
+density = 0.8
+color = [0.1, 0, 0]
+include = ["torus*"]
+[[texture]]
+name = "c"
+kind = "cookie"
+file = "leaf.png"
+channel = "a"
+scale = [2, 2]
+near_blur = 0.01
+far_blur = 0.1
+transform = [[1,0,0,0],[0,0,1,5],[0,-1,0,0],[0,0,0,1]]
+angle = 30
+[[texture]]
+name = "n"
+kind = "noise"
+octaves = 4
+offset = [0.5, 0]
+[[light]]
+name = "key"
+from = [0, 5, 0]
+shadows = ["s"]
+textures = ["c", "n"]
+fog_scale = 2
+"#;
 
     /// Characters that make TOML interesting.
     const ALPHABET: &[char] = &[
@@ -1463,6 +1662,14 @@ mod fuzz {
         chars.into_iter().collect()
     }
 
+    #[test]
+    fn the_unmangled_new_tables_read() {
+        let doc = parse(TABLES);
+        assert_eq!((doc.shadows.len(), doc.textures.len()), (1, 2));
+        assert!(doc.fog.is_some());
+        assert_eq!(doc.lights[0].textures, ["c", "n"]);
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(2000))]
 
@@ -1475,6 +1682,47 @@ mod fuzz {
                     prop_assert!(span.start <= span.end && span.end <= e.source_text().len());
                     prop_assert!(e.line().unwrap() >= 1 && e.column().unwrap() >= 1);
                 }
+                prop_assert!(!e.to_string().is_empty());
+            }
+        }
+
+        #[test]
+        fn mangled_new_tables_never_panic(edits in prop::collection::vec((any::<usize>(), any::<u8>(), any::<usize>()), 1..6)) {
+            let text = mangle(TABLES, &edits);
+            if let Err(e) = rig::parse_str(&text, None) {
+                if let Some(span) = e.span() {
+                    prop_assert!(span.start <= span.end && span.end <= e.source_text().len());
+                    prop_assert!(e.line().unwrap() >= 1 && e.column().unwrap() >= 1);
+                }
+                prop_assert!(!e.to_string().is_empty());
+            }
+        }
+
+        #[test]
+        fn any_value_for_any_new_key_never_panics(
+            key in prop::sample::select(vec![
+                "method", "resolution", "samples", "file", "save", "soft_radius", "projection",
+                "angle", "width", "transform", "shear", "kind", "channel", "seed", "octaves",
+                "scale", "offset", "far_depth", "wrap", "color_space", "mode", "g", "phase",
+                "height_rate", "shadows", "textures", "fog", "fog_scale", "surfaces",
+            ]),
+            table in prop::sample::select(vec![
+                "[[shadow]]\nname = \"s\"\nfrom = [0, 1, 0]\n",
+                "[[shadow]]\nname = \"s\"\nmethod = \"raytraced\"\n",
+                "[[texture]]\nname = \"t\"\nkind = \"noise\"\n",
+                "[[texture]]\nname = \"t\"\nkind = \"cookie\"\nfile = \"a.png\"\n",
+                "[fog]\nphase = \"henyey-greenstein\"\n",
+                "[[shadow]]\nname = \"s\"\n[[light]]\nname = \"k\"\n",
+            ]),
+            value in prop::sample::select(vec![
+                "nan", "-inf", "1e400", "-0.0", "0", "-1", "4294967296", "99999999999999999999",
+                "\"\"", "\"s\"", "\"raytraced\"", "\"parallel\"", "[]", "[1]", "[1, 2]",
+                "[0, 0]", "[1, 2, 3]", "{a = 1}", "true", "false", "1979-05-27", "[\"s\", \"s\"]",
+                "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]",
+            ]),
+        ) {
+            let text = format!("{table}{key} = {value}\n");
+            if let Err(e) = rig::parse_str(&text, None) {
                 prop_assert!(!e.to_string().is_empty());
             }
         }
@@ -1495,5 +1743,1142 @@ mod fuzz {
             let text = format!("[[light]]\nname = \"k\"\n{key} = {value}\n");
             let _ = rig::parse_str(&text, None);
         }
+    }
+}
+
+mod shadow_table {
+    use super::*;
+
+    fn map(doc: &Document) -> ShadowMethod {
+        doc.shadows[0].method.clone()
+    }
+
+    #[test]
+    fn minimal_shadows_get_every_default() {
+        let doc =
+            parse("[[shadow]]\nname = \"s\"\n[[shadow]]\nname = \"r\"\nmethod = \"raytraced\"\n");
+        assert_eq!(
+            doc.shadows[0],
+            ShadowDesc {
+                name: "s".into(),
+                method: ShadowMethod::Map {
+                    resolution: 1024,
+                    blur: 0.002,
+                    samples: 16,
+                    bias: 0.02,
+                    slope_bias: 1.0,
+                    file: None,
+                    save: None,
+                },
+                camera: None,
+                density: 1.0,
+                color: Vec3::ZERO,
+                include: vec!["*".into()],
+                exclude: vec![],
+            }
+        );
+        assert_eq!(
+            doc.shadows[1].method,
+            ShadowMethod::Raytraced {
+                soft_radius: 0.0,
+                samples: 16,
+                bias: 1e-3,
+            }
+        );
+        assert_eq!(doc.shadows[1].camera, None);
+    }
+
+    #[test]
+    fn every_map_key_reaches_its_field() {
+        let doc = rig::parse_str(
+            r#"
+            [[shadow]]
+            name = "key_shadow"
+            method = "map"
+            resolution = 2048
+            blur = 0.01
+            samples = 64
+            bias = 0.05
+            slope_bias = 2.5
+            save = "maps/key.exr"
+            from = [1, 6, 2]
+            to = [0, 0, 0.5]
+            up = [0, 0, -1]
+            projection = "parallel"
+            width = 3
+            height = 2
+            shear = [0.1, -0.2]
+            density = 0.6
+            color = [0.1, 0, 0.3]
+            include = ["torus", "cube*"]
+            exclude = "floor"
+            "#,
+            Some(Path::new("/scenes/shot.rig")),
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(
+            doc.shadows[0],
+            ShadowDesc {
+                name: "key_shadow".into(),
+                method: ShadowMethod::Map {
+                    resolution: 2048,
+                    blur: 0.01,
+                    samples: 64,
+                    bias: 0.05,
+                    slope_bias: 2.5,
+                    file: None,
+                    save: Some(PathBuf::from("/scenes/maps/key.exr")),
+                },
+                camera: Some(FrameDesc {
+                    placement: Placement::LookAt {
+                        from: Vec3::new(1.0, 6.0, 2.0),
+                        to: Vec3::new(0.0, 0.0, 0.5),
+                        up: Vec3::NEG_Z,
+                    },
+                    projection: Projection::Parallel,
+                    half_size: Some(Vec2::new(3.0, 2.0)),
+                    shear: Vec2::new(0.1, -0.2),
+                }),
+                density: 0.6,
+                color: Vec3::new(0.1, 0.0, 0.3),
+                include: vec!["torus".into(), "cube*".into()],
+                exclude: vec!["floor".into()],
+            }
+        );
+        // `file` resolves against the .rig file's folder; whether it
+        // exists is the renderer's to check.
+        let doc = rig::parse_str(
+            "[[shadow]]\nname = \"s\"\nfile = \"maps/missing.exr\"\n",
+            Some(Path::new("/scenes/shot.rig")),
+        )
+        .unwrap();
+        match map(&doc) {
+            ShadowMethod::Map { file, save, .. } => {
+                assert_eq!(file, Some(PathBuf::from("/scenes/maps/missing.exr")));
+                assert_eq!(save, None);
+            }
+            m => panic!("{m:?}"),
+        }
+    }
+
+    #[test]
+    fn every_raytraced_key_and_a_cheated_camera() {
+        let doc = parse(
+            r#"
+            [[shadow]]
+            name = "soft"
+            method = "raytraced"
+            soft_radius = 0.25
+            samples = 32
+            bias = 0.01
+            transform = [[1, 0, 0, 2], [0, 0, 1, 5], [0, -1, 0, 1], [0, 0, 0, 1]]
+            angle = 45
+            "#,
+        );
+        let s = &doc.shadows[0];
+        assert_eq!(
+            s.method,
+            ShadowMethod::Raytraced {
+                soft_radius: 0.25,
+                samples: 32,
+                bias: 0.01,
+            }
+        );
+        let camera = s.camera.as_ref().unwrap();
+        let Placement::Matrix(m) = camera.placement else {
+            panic!("{camera:?}")
+        };
+        assert_eq!(m.transform_point3(Vec3::ZERO), Vec3::new(2.0, 5.0, 1.0));
+        assert_eq!(camera.projection, Projection::Perspective);
+        let half = camera.half_size.unwrap();
+        assert!(close(half.x, 1.0) && close(half.y, 1.0), "{half}");
+        assert_eq!(camera.shear, Vec2::ZERO);
+        // Only `from`: the camera looks straight down, with the light's
+        // default roll, and the light's window.
+        let doc = parse("[[shadow]]\nname = \"s\"\nfrom = [0, 4, 0]\n");
+        assert_eq!(
+            doc.shadows[0].camera,
+            Some(FrameDesc {
+                placement: Placement::LookAt {
+                    from: Vec3::new(0.0, 4.0, 0.0),
+                    to: Vec3::new(0.0, 3.0, 0.0),
+                    up: Vec3::NEG_Z,
+                },
+                projection: Projection::Perspective,
+                half_size: None,
+                shear: Vec2::ZERO,
+            })
+        );
+    }
+
+    #[test]
+    fn unknown_key_suggests_the_closest() {
+        let e = fail("[[shadow]]\nname = \"s\"\nresolutoin = 512\n");
+        check(
+            &e,
+            ErrorKind::UnknownKey,
+            3,
+            1,
+            "[[shadow]] \"s\" → resolutoin",
+            "unknown key `resolutoin` in [[shadow]]",
+        );
+        assert_eq!(e.help(), Some("did you mean `resolution`?"));
+        let e = fail("[[shadow]]\nname = \"s\"\nsoft_radious = 1\n");
+        assert_eq!(e.help(), Some("did you mean `soft_radius`?"));
+    }
+
+    #[test]
+    fn a_key_of_the_other_method_is_a_conflict() {
+        let e = fail("[[shadow]]\nname = \"s\"\nsoft_radius = 0.5\n");
+        check(
+            &e,
+            ErrorKind::Conflict,
+            3,
+            1,
+            "[[shadow]] \"s\" → soft_radius",
+            "`soft_radius` cannot be used with `method = \"map\" (the default)`",
+        );
+        assert_eq!(
+            e.help(),
+            Some("set `method = \"raytraced\"` for soft ray-traced shadows")
+        );
+        let e = fail(
+            "[[shadow]]\nname = \"s\"\nmethod = \"raytraced\"\nsamples = 4\nresolution = 512\n",
+        );
+        check(
+            &e,
+            ErrorKind::Conflict,
+            5,
+            1,
+            "[[shadow]] \"s\" → resolution",
+            "`resolution` cannot be used with `method = \"raytraced\"`: it is a key of shadow maps",
+        );
+        for key in [
+            "blur = 0.1",
+            "slope_bias = 1",
+            "file = \"a.exr\"",
+            "save = \"a.exr\"",
+        ] {
+            let e = fail(&format!(
+                "[[shadow]]\nname = \"s\"\nmethod = \"raytraced\"\n{key}\n"
+            ));
+            assert_eq!(e.kind(), ErrorKind::Conflict, "{e}");
+            assert_eq!(e.line(), Some(4), "{e}");
+        }
+        let e = fail("[[shadow]]\nname = \"s\"\nfile = \"a.exr\"\nsave = \"b.exr\"\n");
+        check(
+            &e,
+            ErrorKind::Conflict,
+            4,
+            1,
+            "[[shadow]] \"s\" → save",
+            "`save` cannot be used with `file`",
+        );
+        let e = fail("[[shadow]]\nname = \"s\"\nmethod = \"ray\"\n");
+        check(
+            &e,
+            ErrorKind::InvalidValue,
+            3,
+            10,
+            "[[shadow]] \"s\" → method",
+            "expected one of \"map\", \"raytraced\", got \"ray\"",
+        );
+    }
+
+    #[test]
+    fn ranges() {
+        let cases = [
+            ("density = 1.5", 11, "must be in [0, 1], got 1.5"),
+            ("density = -0.1", 11, "must be in [0, 1], got -0.1"),
+            ("samples = 0", 11, "must be in 1..=256, got 0"),
+            ("samples = 257", 11, "must be in 1..=256, got 257"),
+            ("resolution = 0", 14, "must be in 1..=16384, got 0"),
+            ("resolution = 16385", 14, "must be in 1..=16384, got 16385"),
+            ("blur = -1", 8, "must be >= 0"),
+            ("bias = -0.01", 8, "must be >= 0"),
+            ("slope_bias = nan", 14, "expected a finite number, got nan"),
+            ("color = [0, -1, 0]", 13, "must be >= 0"),
+        ];
+        for (line, column, message) in cases {
+            let e = fail(&format!("[[shadow]]\nname = \"s\"\n{line}\n"));
+            let key = line.split(' ').next().unwrap();
+            let path = if key == "color" {
+                "[[shadow]] \"s\" → color[1]".to_owned()
+            } else {
+                format!("[[shadow]] \"s\" → {key}")
+            };
+            check(&e, ErrorKind::OutOfRange, 3, column, &path, message);
+        }
+        let e = fail("[[shadow]]\nname = \"s\"\nmethod = \"raytraced\"\nsoft_radius = -1\n");
+        check(
+            &e,
+            ErrorKind::OutOfRange,
+            4,
+            15,
+            "[[shadow]] \"s\" → soft_radius",
+            "must be >= 0",
+        );
+        let e = fail("[[shadow]]\nname = \"s\"\nresolution = 512.5\n");
+        check(
+            &e,
+            ErrorKind::WrongType,
+            3,
+            14,
+            "[[shadow]] \"s\" → resolution",
+            "expected an integer",
+        );
+        let e = fail("[[shadow]]\nname = \"s\"\nfile = \"\"\n");
+        check(
+            &e,
+            ErrorKind::InvalidValue,
+            3,
+            8,
+            "[[shadow]] \"s\" → file",
+            "empty",
+        );
+    }
+
+    #[test]
+    fn camera_errors() {
+        let e = fail("[[shadow]]\nname = \"s\"\nwidth = 0.5\nheight = 0.5\n");
+        check(
+            &e,
+            ErrorKind::MissingKey,
+            1,
+            1,
+            "[[shadow]] \"s\"",
+            "missing `from`",
+        );
+        assert!(
+            e.help()
+                .unwrap()
+                .contains("`width` gives a shadow camera of its own"),
+            "{e}"
+        );
+        let e = fail("[[shadow]]\nname = \"s\"\nfrom = [0, 5, 0]\nwidth = 0.5\n");
+        check(
+            &e,
+            ErrorKind::MissingKey,
+            1,
+            1,
+            "[[shadow]] \"s\"",
+            "missing `height`",
+        );
+        let e = fail("[[shadow]]\nname = \"s\"\nfrom = [0, 5, 0]\nwidth = 0\nheight = 1\n");
+        check(
+            &e,
+            ErrorKind::OutOfRange,
+            4,
+            9,
+            "[[shadow]] \"s\" → width",
+            "must be > 0, got 0",
+        );
+        let e = fail(
+            "[[shadow]]\nname = \"s\"\nfrom = [0, 5, 0]\nprojection = \"parallel\"\nangle = 30\n",
+        );
+        check(
+            &e,
+            ErrorKind::Conflict,
+            5,
+            1,
+            "[[shadow]] \"s\" → angle",
+            "`angle` cannot be used with `projection = \"parallel\"`",
+        );
+        let e = fail("[[shadow]]\nname = \"s\"\nfrom = [0, 5, 0]\nangle = 30\nheight = 1\n");
+        check(
+            &e,
+            ErrorKind::Conflict,
+            4,
+            1,
+            "[[shadow]] \"s\" → angle",
+            "`angle` cannot be used with `height`",
+        );
+        let e = fail("[[shadow]]\nname = \"s\"\nfrom = [0, 5, 0]\nangle = 90\n");
+        check(
+            &e,
+            ErrorKind::OutOfRange,
+            4,
+            9,
+            "[[shadow]] \"s\" → angle",
+            "must be in (0, 90) degrees",
+        );
+        let e = fail("[[shadow]]\nname = \"s\"\nfrom = [0, 5, 0]\nto = [0, 5, 0]\n");
+        check(
+            &e,
+            ErrorKind::Degenerate,
+            4,
+            6,
+            "[[shadow]] \"s\" → to",
+            "a shadow camera has no axis",
+        );
+        let e = fail("[[shadow]]\nname = \"s\"\nfrom = [0, 5, 0]\ntransform = [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n");
+        check(
+            &e,
+            ErrorKind::Conflict,
+            4,
+            1,
+            "[[shadow]] \"s\" → transform",
+            "a shadow camera is placed by `from`/`to`/`up` or by `transform`",
+        );
+        let e = fail("[[shadow]]\nname = \"s\"\nfrom = [0, 5, 0]\nprojection = \"ortho\"\n");
+        check(
+            &e,
+            ErrorKind::InvalidValue,
+            4,
+            14,
+            "[[shadow]] \"s\" → projection",
+            "expected one of \"perspective\", \"parallel\"",
+        );
+    }
+
+    #[test]
+    fn duplicate_shadow_name_in_one_file() {
+        let e = fail("[[shadow]]\nname = \"s\"\n[[shadow]]\nname = \"s\"\n");
+        check(
+            &e,
+            ErrorKind::DuplicateName,
+            4,
+            8,
+            "[[shadow]] \"s\" → name",
+            "a second [[shadow]] named \"s\" in this file",
+        );
+        // A shadow, a texture, a blocker and a light may share a name.
+        parse(
+            "[[shadow]]\nname = \"x\"\n[[texture]]\nname = \"x\"\nkind = \"noise\"\n\
+             [[light]]\nname = \"x\"\nshadows = \"x\"\ntextures = \"x\"\n",
+        );
+    }
+}
+
+mod texture_table {
+    use super::*;
+
+    #[test]
+    fn minimal_textures_get_every_default() {
+        let doc = parse(
+            "[[texture]]\nname = \"c\"\nkind = \"cookie\"\nfile = \"leaf.png\"\n\
+             [[texture]]\nname = \"s\"\nkind = \"slide\"\nfile = \"slide.jpg\"\n\
+             [[texture]]\nname = \"n\"\nkind = \"noise\"\n",
+        );
+        let common = |name: &str, kind: TextureKind, wrap: Wrap| TextureDesc {
+            name: name.into(),
+            kind,
+            frame: None,
+            intensity: 1.0,
+            wrap,
+            scale: Vec2::ONE,
+            offset: Vec2::ZERO,
+            near_blur: 0.0,
+            far_blur: 0.0,
+            near_depth: 0.0,
+            far_depth: 10.0,
+            color_space: ColorSpace::Auto,
+        };
+        assert_eq!(
+            doc.textures,
+            vec![
+                common(
+                    "c",
+                    TextureKind::Cookie {
+                        file: PathBuf::from("leaf.png"),
+                        channel: Channel::Luminance,
+                        invert: false,
+                    },
+                    Wrap::Black
+                ),
+                common(
+                    "s",
+                    TextureKind::Slide {
+                        file: PathBuf::from("slide.jpg"),
+                    },
+                    Wrap::Black
+                ),
+                common(
+                    "n",
+                    TextureKind::Noise {
+                        amplitude: 0.5,
+                        frequency: 4.0,
+                        offset: Vec2::ZERO,
+                        octaves: 3,
+                        seed: 0,
+                        mode: NoiseMode::Intensity,
+                    },
+                    Wrap::Repeat
+                ),
+            ]
+        );
+    }
+
+    #[test]
+    fn every_cookie_key_reaches_its_field() {
+        let doc = rig::parse_str(
+            r#"
+            [[texture]]
+            name = "dapple"
+            kind = "cookie"
+            file = "mattes/leaves.exr"
+            channel = "leaf.mask"
+            invert = true
+            color_space = "linear"
+            intensity = 0.8
+            wrap = "repeat"
+            scale = [2, -3]
+            offset = [0.5, 0.25]
+            near_blur = 0.01
+            far_blur = 0.2
+            near_depth = 1
+            far_depth = 20
+            from = [0, 10, 0]
+            to = [0, 0, 0]
+            up = [1, 0, 0]
+            projection = "perspective"
+            width = 0.7
+            height = 0.6
+            shear = [0, 0.5]
+            "#,
+            Some(Path::new("/scenes/fig18.rig")),
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(
+            doc.textures[0],
+            TextureDesc {
+                name: "dapple".into(),
+                kind: TextureKind::Cookie {
+                    file: PathBuf::from("/scenes/mattes/leaves.exr"),
+                    channel: Channel::Named("leaf.mask".into()),
+                    invert: true,
+                },
+                frame: Some(FrameDesc {
+                    placement: Placement::LookAt {
+                        from: Vec3::new(0.0, 10.0, 0.0),
+                        to: Vec3::ZERO,
+                        up: Vec3::X,
+                    },
+                    projection: Projection::Perspective,
+                    half_size: Some(Vec2::new(0.7, 0.6)),
+                    shear: Vec2::new(0.0, 0.5),
+                }),
+                intensity: 0.8,
+                wrap: Wrap::Repeat,
+                scale: Vec2::new(2.0, -3.0),
+                offset: Vec2::new(0.5, 0.25),
+                near_blur: 0.01,
+                far_blur: 0.2,
+                near_depth: 1.0,
+                far_depth: 20.0,
+                color_space: ColorSpace::Linear,
+            }
+        );
+    }
+
+    #[test]
+    fn channels_slides_and_common_shorthands() {
+        let cookie = |channel: &str| {
+            let doc = parse(&format!(
+                "[[texture]]\nname = \"c\"\nkind = \"cookie\"\nfile = \"a.png\"\nchannel = {channel:?}\n"
+            ));
+            match &doc.textures[0].kind {
+                TextureKind::Cookie { channel, .. } => channel.clone(),
+                k => panic!("{k:?}"),
+            }
+        };
+        assert_eq!(cookie("r"), Channel::R);
+        assert_eq!(cookie("G"), Channel::G);
+        assert_eq!(cookie("b"), Channel::B);
+        assert_eq!(cookie("a"), Channel::A);
+        assert_eq!(cookie("luminance"), Channel::Luminance);
+        assert_eq!(cookie("Y"), Channel::Named("Y".into()));
+        let doc = parse(
+            "[[texture]]\nname = \"s\"\nkind = \"slide\"\nfile = \"/abs/slide.png\"\n\
+             color_space = \"srgb\"\nwrap = \"clamp\"\nscale = 2\nnear_blur = 0.05\n",
+        );
+        let t = &doc.textures[0];
+        assert_eq!(
+            t.kind,
+            TextureKind::Slide {
+                file: PathBuf::from("/abs/slide.png")
+            }
+        );
+        assert_eq!(t.color_space, ColorSpace::Srgb);
+        assert_eq!(t.wrap, Wrap::Clamp);
+        assert_eq!(t.scale, Vec2::splat(2.0));
+        assert_eq!((t.near_blur, t.far_blur), (0.05, 0.05), "far follows near");
+    }
+
+    #[test]
+    fn every_noise_key_reaches_its_field() {
+        let doc = parse(
+            r#"
+            [[texture]]
+            name = "dirt"
+            kind = "noise"
+            amplitude = 0.3
+            frequency = 12
+            offset = [0.1, 0.2]
+            octaves = 8
+            seed = 4294967295
+            mode = "color"
+            intensity = 0.5
+            wrap = "black"
+            scale = [1, 2]
+            far_depth = 5
+            "#,
+        );
+        let t = &doc.textures[0];
+        assert_eq!(
+            t.kind,
+            TextureKind::Noise {
+                amplitude: 0.3,
+                frequency: 12.0,
+                offset: Vec2::new(0.1, 0.2),
+                octaves: 8,
+                seed: u32::MAX,
+                mode: NoiseMode::Color,
+            }
+        );
+        assert_eq!(t.offset, Vec2::ZERO, "a noise's offset is its own");
+        assert_eq!(t.intensity, 0.5);
+        assert_eq!(t.wrap, Wrap::Black);
+        assert_eq!(t.scale, Vec2::new(1.0, 2.0));
+        assert_eq!(t.far_depth, 5.0);
+        assert_eq!(t.frame, None);
+    }
+
+    #[test]
+    fn unknown_key_suggests_the_closest() {
+        let e = fail("[[texture]]\nname = \"t\"\nkind = \"noise\"\nfrequncy = 3\n");
+        check(
+            &e,
+            ErrorKind::UnknownKey,
+            4,
+            1,
+            "[[texture]] \"t\" → frequncy",
+            "unknown key `frequncy` in [[texture]]",
+        );
+        assert_eq!(e.help(), Some("did you mean `frequency`?"));
+    }
+
+    #[test]
+    fn missing_kind_and_file() {
+        let e = fail("\n[[texture]]\nname = \"t\"\nfile = \"a.png\"\n");
+        check(
+            &e,
+            ErrorKind::MissingKey,
+            2,
+            1,
+            "[[texture]] \"t\"",
+            "missing `kind`",
+        );
+        assert_eq!(spanned(&e), "[[texture]]");
+        let e = fail("[[texture]]\nname = \"t\"\nkind = \"cookie\"\n");
+        check(
+            &e,
+            ErrorKind::MissingKey,
+            1,
+            1,
+            "[[texture]] \"t\"",
+            "missing `file`",
+        );
+        let e = fail("[[texture]]\nname = \"t\"\nkind = \"slide\"\n");
+        check(
+            &e,
+            ErrorKind::MissingKey,
+            1,
+            1,
+            "[[texture]] \"t\"",
+            "missing `file`",
+        );
+        let e = fail("[[texture]]\nname = \"t\"\nkind = \"cookei\"\n");
+        check(
+            &e,
+            ErrorKind::InvalidValue,
+            3,
+            8,
+            "[[texture]] \"t\" → kind",
+            "expected one of \"cookie\", \"slide\", \"noise\", got \"cookei\"",
+        );
+        assert_eq!(e.help(), Some("did you mean \"cookie\"?"));
+    }
+
+    #[test]
+    fn a_key_of_another_kind_is_a_conflict() {
+        let e = fail("[[texture]]\nname = \"t\"\nkind = \"noise\"\nfile = \"a.png\"\n");
+        check(
+            &e,
+            ErrorKind::Conflict,
+            4,
+            1,
+            "[[texture]] \"t\" → file",
+            "`file` cannot be used with `kind = \"noise\"`",
+        );
+        assert_eq!(
+            e.help(),
+            Some("a noise takes `amplitude`, `frequency`, `octaves`, `seed`, `mode`")
+        );
+        let e = fail(
+            "[[texture]]\nname = \"t\"\nkind = \"cookie\"\nfile = \"a.png\"\namplitude = 0.5\n",
+        );
+        check(
+            &e,
+            ErrorKind::Conflict,
+            5,
+            1,
+            "[[texture]] \"t\" → amplitude",
+            "`amplitude` cannot be used with `kind = \"cookie\"`",
+        );
+        let e =
+            fail("[[texture]]\nname = \"t\"\nkind = \"slide\"\nfile = \"a.png\"\ninvert = true\n");
+        check(
+            &e,
+            ErrorKind::Conflict,
+            5,
+            1,
+            "[[texture]] \"t\" → invert",
+            "`invert` cannot be used with `kind = \"slide\"`",
+        );
+        assert_eq!(e.help(), Some("a slide takes `file`, `color_space`"));
+        let e = fail("[[texture]]\nname = \"t\"\nkind = \"noise\"\ncolor_space = \"srgb\"\n");
+        assert_eq!(e.kind(), ErrorKind::Conflict, "{e}");
+    }
+
+    #[test]
+    fn ranges_and_bad_values() {
+        let noise = |line: &str| {
+            fail(&format!(
+                "[[texture]]\nname = \"t\"\nkind = \"noise\"\n{line}\n"
+            ))
+        };
+        let cases = [
+            ("amplitude = 1.5", 13, "must be in [0, 1], got 1.5"),
+            ("frequency = 0", 13, "must be > 0, got 0"),
+            ("octaves = 9", 11, "must be in 1..=8, got 9"),
+            ("octaves = 0", 11, "must be in 1..=8, got 0"),
+            ("seed = -1", 8, "must be in 0..=4294967295, got -1"),
+            ("seed = 4294967296", 8, "must be in 0..=4294967295"),
+            ("intensity = 2", 13, "must be in [0, 1], got 2"),
+            ("near_blur = -0.1", 13, "must be >= 0"),
+            ("far_blur = -1", 12, "must be >= 0"),
+        ];
+        for (line, column, message) in cases {
+            let key = line.split(' ').next().unwrap();
+            check(
+                &noise(line),
+                ErrorKind::OutOfRange,
+                4,
+                column,
+                &format!("[[texture]] \"t\" → {key}"),
+                message,
+            );
+        }
+        let e = noise("scale = [1, 0]");
+        check(
+            &e,
+            ErrorKind::OutOfRange,
+            4,
+            9,
+            "[[texture]] \"t\" → scale",
+            "non-zero in s and t",
+        );
+        let e = noise("scale = 0");
+        assert_eq!(e.kind(), ErrorKind::OutOfRange, "{e}");
+        let e = noise("near_depth = 2\nfar_depth = 2");
+        check(
+            &e,
+            ErrorKind::OutOfRange,
+            5,
+            13,
+            "[[texture]] \"t\" → far_depth",
+            "`far_depth` (2) must be greater than `near_depth` (2)",
+        );
+        let e = noise("near_depth = 12");
+        check(
+            &e,
+            ErrorKind::OutOfRange,
+            4,
+            14,
+            "[[texture]] \"t\" → near_depth",
+            "`near_depth` (12) must be less than `far_depth` (10, the default)",
+        );
+        assert_eq!(e.help(), Some("set `far_depth` beyond it"));
+        let e = noise("mode = \"colour\"");
+        check(
+            &e,
+            ErrorKind::InvalidValue,
+            4,
+            8,
+            "[[texture]] \"t\" → mode",
+            "expected one of \"intensity\", \"color\"",
+        );
+        assert_eq!(e.help(), Some("did you mean \"color\"?"));
+        let e = noise("wrap = \"mirror\"");
+        check(
+            &e,
+            ErrorKind::InvalidValue,
+            4,
+            8,
+            "[[texture]] \"t\" → wrap",
+            "expected one of \"clamp\", \"repeat\", \"black\"",
+        );
+        let cookie = |line: &str| {
+            fail(&format!(
+                "[[texture]]\nname = \"t\"\nkind = \"cookie\"\nfile = \"a.png\"\n{line}\n"
+            ))
+        };
+        let e = cookie("channel = \"luminence\"");
+        check(
+            &e,
+            ErrorKind::InvalidValue,
+            5,
+            11,
+            "[[texture]] \"t\" → channel",
+            "got \"luminence\"",
+        );
+        assert_eq!(e.help(), Some("did you mean \"luminance\"?"));
+        let e = cookie("channel = \"\"");
+        check(
+            &e,
+            ErrorKind::InvalidValue,
+            5,
+            11,
+            "[[texture]] \"t\" → channel",
+            "empty",
+        );
+        let e = cookie("color_space = \"sRGB\"");
+        check(
+            &e,
+            ErrorKind::InvalidValue,
+            5,
+            15,
+            "[[texture]] \"t\" → color_space",
+            "expected one of \"auto\", \"linear\", \"srgb\"",
+        );
+        assert_eq!(e.help(), Some("did you mean \"srgb\"?"));
+        let e = cookie("from = [0, 1, 0]\nangle = 20\nprojection = \"parallel\"");
+        check(
+            &e,
+            ErrorKind::Conflict,
+            6,
+            1,
+            "[[texture]] \"t\" → angle",
+            "projection = \"parallel\"",
+        );
+        let e = cookie("shear = [1]");
+        check(
+            &e,
+            ErrorKind::MissingKey,
+            1,
+            1,
+            "[[texture]] \"t\"",
+            "missing `from` (where a texture frame sits)",
+        );
+    }
+}
+
+mod fog_table {
+    use super::*;
+
+    #[test]
+    fn an_empty_fog_table_is_the_default_fog() {
+        assert_eq!(parse("[fog]\n").fog, Some(FogDesc::default()));
+        assert_eq!(parse("[render]\n").fog, None, "no [fog], no fog");
+    }
+
+    #[test]
+    fn every_fog_key_reaches_its_field() {
+        let doc = parse(
+            r#"
+            [fog]
+            density = 0.2
+            color = [0.9, 0.9, 1]
+            phase = "henyey-greenstein"
+            g = -0.4
+            step_length = 0.05
+            extinction = true
+            height_base = -1
+            height_rate = 0.5
+            "#,
+        );
+        assert_eq!(
+            doc.fog,
+            Some(FogDesc {
+                density: 0.2,
+                color: Vec3::new(0.9, 0.9, 1.0),
+                phase: FogPhase::HenyeyGreenstein { g: -0.4 },
+                step_length: 0.05,
+                extinction: true,
+                height_falloff: Some((-1.0, 0.5)),
+            })
+        );
+        let doc = parse("[fog]\nphase = \"isotropic\"\ndensity = 0\n");
+        let fog = doc.fog.unwrap();
+        assert_eq!(fog.phase, FogPhase::Isotropic);
+        assert_eq!(fog.density, 0.0);
+    }
+
+    #[test]
+    fn errors() {
+        let e = fail("[fog]\ndensty = 0.1\n");
+        check(
+            &e,
+            ErrorKind::UnknownKey,
+            2,
+            1,
+            "[fog] → densty",
+            "unknown key `densty` in [fog]",
+        );
+        assert_eq!(e.help(), Some("did you mean `density`?"));
+        let e = fail("[fog]\ng = 0.5\n");
+        check(
+            &e,
+            ErrorKind::Conflict,
+            2,
+            1,
+            "[fog] → g",
+            "`g` cannot be used with `an isotropic phase`",
+        );
+        assert_eq!(e.help(), Some("add `phase = \"henyey-greenstein\"`"));
+        let e = fail("[fog]\nphase = \"henyey-greenstein\"\n");
+        check(&e, ErrorKind::MissingKey, 1, 1, "[fog]", "missing `g`");
+        for g in ["1", "-1", "1.5"] {
+            let e = fail(&format!("[fog]\nphase = \"henyey-greenstein\"\ng = {g}\n"));
+            check(
+                &e,
+                ErrorKind::OutOfRange,
+                3,
+                5,
+                "[fog] → g",
+                &format!("must be in (-1, 1), got {g}"),
+            );
+        }
+        let e = fail("[fog]\ndensity = -0.5\n");
+        check(
+            &e,
+            ErrorKind::OutOfRange,
+            2,
+            11,
+            "[fog] → density",
+            "must be >= 0, got -0.5",
+        );
+        let e = fail("[fog]\nstep_length = 0\n");
+        check(
+            &e,
+            ErrorKind::OutOfRange,
+            2,
+            15,
+            "[fog] → step_length",
+            "must be > 0, got 0",
+        );
+        let e = fail("[fog]\nheight_rate = -1\nheight_base = 0\n");
+        check(
+            &e,
+            ErrorKind::OutOfRange,
+            2,
+            15,
+            "[fog] → height_rate",
+            "must be >= 0",
+        );
+        let e = fail("[fog]\nheight_base = 2\n");
+        check(
+            &e,
+            ErrorKind::MissingKey,
+            1,
+            1,
+            "[fog]",
+            "missing `height_rate`",
+        );
+        let e = fail("[fog]\nheight_rate = 2\n");
+        check(
+            &e,
+            ErrorKind::MissingKey,
+            1,
+            1,
+            "[fog]",
+            "missing `height_base`",
+        );
+        let e = fail("[fog]\nphase = \"hg\"\n");
+        check(
+            &e,
+            ErrorKind::InvalidValue,
+            2,
+            9,
+            "[fog] → phase",
+            "expected one of \"isotropic\", \"henyey-greenstein\"",
+        );
+        let e = fail("[fog]\nextinction = 1\n");
+        check(
+            &e,
+            ErrorKind::WrongType,
+            2,
+            14,
+            "[fog] → extinction",
+            "expected true or false",
+        );
+        let e = fail("[[fog]]\ndensity = 1\n");
+        assert_eq!(e.kind(), ErrorKind::WrongType, "{e}");
+        assert_eq!(
+            e.help(),
+            Some("write a `[fog]` header line and the keys under it")
+        );
+    }
+}
+
+mod light_references {
+    use super::*;
+
+    const TABLES: &str = r#"
+[[shadow]]
+name = "key_shadow"
+[[shadow]]
+name = "torus_only"
+include = "torus"
+[[texture]]
+name = "leaves"
+kind = "cookie"
+file = "leaves.png"
+[[texture]]
+name = "dirt"
+kind = "noise"
+"#;
+
+    #[test]
+    fn every_new_light_key_reaches_its_field() {
+        let doc = parse(&format!(
+            "{TABLES}[[light]]\nname = \"key\"\nshadows = [\"torus_only\", \"key_shadow\"]\n\
+             textures = [\"dirt\", \"leaves\"]\nfog_scale = 2.5\n\
+             [[light]]\nname = \"beam\"\nsurfaces = false\nshadows = \"key_shadow\"\n\
+             [[light]]\nname = \"fill\"\nfog = false\n[[light]]\nname = \"plain\"\n"
+        ));
+        let key = &doc.lights[0];
+        assert_eq!(key.shadows, ["torus_only", "key_shadow"], "in order");
+        assert_eq!(key.textures, ["dirt", "leaves"]);
+        assert!(key.fog && key.surfaces);
+        assert_eq!(key.fog_scale, 2.5);
+        let beam = &doc.lights[1];
+        assert_eq!(beam.shadows, ["key_shadow"], "shared with the key");
+        assert!(!beam.surfaces && beam.fog);
+        let fill = &doc.lights[2];
+        assert!(!fill.fog && fill.surfaces);
+        assert_eq!(
+            doc.lights[3],
+            LightDesc {
+                name: "plain".into(),
+                ..LightDesc::default()
+            }
+        );
+        assert_eq!(doc.lights[3].fog_scale, 1.0);
+    }
+
+    #[test]
+    fn unknown_references_suggest_the_closest() {
+        let e = fail(&format!(
+            "{TABLES}[[light]]\nname = \"key\"\nshadows = [\"key_shadow\", \"key_shadwo\"]\n"
+        ));
+        check(
+            &e,
+            ErrorKind::UnknownReference,
+            16,
+            26,
+            "[[light]] \"key\" → shadows[1]",
+            "no [[shadow]] named \"key_shadwo\"",
+        );
+        assert_eq!(e.help(), Some("did you mean \"key_shadow\"?"));
+        assert_eq!(spanned(&e), "\"key_shadwo\"");
+        let e = fail(&format!(
+            "{TABLES}[[light]]\nname = \"key\"\ntextures = \"leafs\"\n"
+        ));
+        check(
+            &e,
+            ErrorKind::UnknownReference,
+            16,
+            12,
+            "[[light]] \"key\" → textures",
+            "no [[texture]] named \"leafs\"",
+        );
+        assert_eq!(e.help(), Some("did you mean \"leaves\"?"));
+        let e = fail(&format!(
+            "{TABLES}[[light]]\nname = \"key\"\ntextures = [\"zebra\"]\n"
+        ));
+        assert_eq!(
+            e.help(),
+            Some("the textures are \"leaves\", \"dirt\""),
+            "{e}"
+        );
+        let e = fail("[[light]]\nname = \"key\"\nshadows = [\"s\"]\n");
+        check(
+            &e,
+            ErrorKind::UnknownReference,
+            3,
+            12,
+            "[[light]] \"key\" → shadows[0]",
+            "no [[shadow]] named \"s\"",
+        );
+        assert_eq!(e.help(), Some("define it in a [[shadow]] table"));
+        // A shadow named like a blocker is not a blocker.
+        let e = fail(&format!(
+            "{TABLES}[[light]]\nname = \"key\"\nblockers = \"key_shadow\"\n"
+        ));
+        assert_eq!(e.kind(), ErrorKind::UnknownReference);
+        assert_eq!(e.help(), Some("define it in a [[blocker]] table"));
+        let e = fail(&format!(
+            "{TABLES}[[light]]\nname = \"key\"\ntextures = [\"dirt\", \"dirt\"]\n"
+        ));
+        check(
+            &e,
+            ErrorKind::DuplicateName,
+            16,
+            21,
+            "[[light]] \"key\" → textures[1]",
+            "texture \"dirt\" is listed twice",
+        );
+        let e = fail("[[light]]\nname = \"key\"\nshadows = [1]\n");
+        check(
+            &e,
+            ErrorKind::WrongType,
+            3,
+            12,
+            "[[light]] \"key\" → shadows[0]",
+            "expected a string",
+        );
+    }
+
+    #[test]
+    fn fog_switch_errors() {
+        let e = fail("[[light]]\nname = \"k\"\nfog = false\nfog_scale = 2\n");
+        check(
+            &e,
+            ErrorKind::Conflict,
+            4,
+            1,
+            "[[light]] \"k\" → fog_scale",
+            "`fog_scale` cannot be used with `fog = false`",
+        );
+        let e = fail("[[light]]\nname = \"k\"\nfog = false\nsurfaces = false\n");
+        check(
+            &e,
+            ErrorKind::Conflict,
+            4,
+            1,
+            "[[light]] \"k\" → surfaces",
+            "neither surfaces nor fog",
+        );
+        assert_eq!(e.help(), Some("to mute a light, write `enabled = false`"));
+        let e = fail("[[light]]\nname = \"k\"\nfog_scale = -1\n");
+        check(
+            &e,
+            ErrorKind::OutOfRange,
+            3,
+            13,
+            "[[light]] \"k\" → fog_scale",
+            "must be >= 0, got -1",
+        );
+        let e = fail("[[light]]\nname = \"k\"\nfog = \"yes\"\n");
+        check(
+            &e,
+            ErrorKind::WrongType,
+            3,
+            7,
+            "[[light]] \"k\" → fog",
+            "expected true or false",
+        );
     }
 }

@@ -27,7 +27,7 @@ pub enum ErrorKind {
     /// A required key is absent.
     MissingKey,
     /// A name that refers to a table that does not exist (a light's
-    /// `blockers`, an object's `material`).
+    /// `blockers`, `shadows` or `textures`, an object's `material`).
     UnknownReference,
     /// The same name used twice for tables of one kind in one file, or
     /// listed twice in one reference list.

@@ -1,13 +1,14 @@
-//! The `.rig` scene format: a TOML file of `[render]`, `[camera]`,
-//! `[[light]]`, `[[blocker]]`, `[[object]]` and `[[material]]` tables, read
-//! into a validated [`Document`] (`docs/rig-format.md` lists every key with
+//! The `.rig` scene format: a TOML file of `[render]`, `[camera]`, `[fog]`,
+//! `[[light]]`, `[[blocker]]`, `[[shadow]]`, `[[texture]]`, `[[object]]`
+//! and `[[material]]` tables, read into a validated [`Document`] (`docs/rig-format.md` lists every key with
 //! its unit, range and default).
 //!
 //! The reader is strict on purpose, because a lighting artist's typo should
 //! not silently become a default: every key it does not know is an error
 //! (with "did you mean" when a known key is close), every number is checked
 //! for type, finiteness and range, every reference (a light's `blockers`,
-//! an object's `material`) must name a table that exists, and keys that
+//! `shadows` and `textures`, an object's `material`) must name a table that
+//! exists, and keys that
 //! cannot be used together are reported as conflicts. Every [`Error`]
 //! points at the file, line, column and key of the problem — in an included
 //! file when the problem is there — so the CLI can show it against the
@@ -21,18 +22,21 @@
 //! # Conventions
 //! Angles are degrees in files and radians in the [`Document`] (converted
 //! here, once). Distances are world units. Colors are linear RGB.
-//! Relative paths (`include`, `mesh`) are resolved against the folder of the
-//! file that names them.
+//! Relative paths (`include`, `mesh`, a shadow's `file` and `save`, a
+//! texture's `file`) are resolved against the folder of the file that names
+//! them; whether an image or map exists is checked by the renderer, which
+//! loads it.
 //!
 //! # Includes and merging
 //! `include = ["base.rig", ...]` (or one string) at the top level merges
 //! those files first, in order, each with its own includes first; then the
-//! including file. `[render]` and `[camera]` merge key by key; a
-//! `[[light]]`, `[[blocker]]`, `[[object]]` or `[[material]]` with the name
-//! of an earlier one overrides only the keys it sets (and drops the earlier
+//! including file. `[render]`, `[camera]` and `[fog]` merge key by key; a
+//! named table (`[[light]]`, `[[shadow]]`, ...) with the name of an earlier
+//! one of its kind overrides only the keys it sets (and drops the earlier
 //! keys those supersede: `angle` drops `width`/`height`, `transform` drops
-//! `from`/`to`/`up`, a new `primitive` or `mesh` drops the old geometry,
-//! ...); other tables append. A name used twice for one kind of table in
+//! `from`/`to`/`up`, a new `primitive` or `mesh` drops the old geometry, a
+//! shadow's `method` or a texture's `kind` drops the other's keys, ...);
+//! other tables append. A name used twice for one kind of table in
 //! one file is an error, and so is an include cycle.
 //!
 //! # Example
@@ -101,7 +105,8 @@ fn read(path: Option<&Path>, text: Arc<str>) -> Result<Document, Error> {
 }
 
 /// Reads the merged tables into a document: referenced tables first
-/// (materials before objects, blockers before lights).
+/// (materials before objects; blockers, shadows and textures before
+/// lights).
 fn build(l: &Loader, path: Option<&Path>) -> Result<Document, Error> {
     let s = &l.sources;
     let mut doc = Document {
@@ -113,6 +118,9 @@ fn build(l: &Loader, path: Option<&Path>) -> Result<Document, Error> {
     }
     if let Some(t) = l.tables("camera").first() {
         doc.camera = tables::camera::read(TableReader::new(s, t)?)?;
+    }
+    if let Some(t) = l.tables("fog").first() {
+        doc.fog = Some(tables::fog::read(TableReader::new(s, t)?)?);
     }
     for t in l.tables("material") {
         doc.materials
@@ -126,8 +134,16 @@ fn build(l: &Loader, path: Option<&Path>) -> Result<Document, Error> {
         doc.blockers
             .push(tables::blocker::read(TableReader::new(s, t)?)?);
     }
+    for t in l.tables("shadow") {
+        doc.shadows
+            .push(tables::shadow::read(TableReader::new(s, t)?)?);
+    }
+    for t in l.tables("texture") {
+        doc.textures
+            .push(tables::texture::read(TableReader::new(s, t)?)?);
+    }
     for t in l.tables("light") {
-        let light = tables::light::read(TableReader::new(s, t)?, &doc.blockers)?;
+        let light = tables::light::read(TableReader::new(s, t)?, &doc)?;
         doc.lights.push(light);
     }
     Ok(doc)

@@ -46,9 +46,12 @@ pub(crate) fn supersedes_nothing(_key: &str, _value: &Node) -> &'static [&'stati
 pub(crate) static TABLES: &[TableSpec] = &[
     tables::render::SPEC,
     tables::camera::SPEC,
+    tables::fog::SPEC,
     tables::material::SPEC,
     tables::object::SPEC,
     tables::blocker::SPEC,
+    tables::shadow::SPEC,
+    tables::texture::SPEC,
     tables::light::SPEC,
 ];
 
@@ -397,6 +400,15 @@ impl<'a> Val<'a> {
         }
     }
 
+    /// A number (used for both) or `[x, y]`, within `bounds`.
+    pub fn scalar_or_vec2(&self, bounds: Bounds) -> Result<Vec2, Error> {
+        match &self.node.kind {
+            NodeKind::Array(_) => self.vec2(bounds),
+            NodeKind::Int(_) | NodeKind::Float(_) => Ok(Vec2::splat(self.f32(bounds)?)),
+            _ => Err(self.wrong_type("a number or an array of 2 numbers [x, y]")),
+        }
+    }
+
     /// A string, or an array of strings: each with its value (for errors).
     pub fn strings(&self) -> Result<Vec<(&'a str, Val<'a>)>, Error> {
         let items = match &self.node.kind {
@@ -576,6 +588,26 @@ impl<'a> TableReader<'a> {
     /// `key` as an `f32` within `bounds`, or `default`.
     pub fn f32_or(&mut self, key: &str, bounds: Bounds, default: f32) -> Result<f32, Error> {
         Ok(self.f32(key, bounds)?.unwrap_or(default))
+    }
+
+    /// `key` as an integer in `lo..=hi` (within `u32`), or `default`.
+    pub fn u32_or(&mut self, key: &str, lo: u32, hi: u32, default: u32) -> Result<u32, Error> {
+        self.take(key)
+            .map(|v| {
+                v.int(i64::from(lo), i64::from(hi))
+                    .map(|i| u32::try_from(i).unwrap_or(hi))
+            })
+            .transpose()
+            .map(|x| x.unwrap_or(default))
+    }
+
+    /// `key` as `[x, y]` within `bounds`, or `default`.
+    pub fn vec2_or(&mut self, key: &str, bounds: Bounds, default: Vec2) -> Result<Vec2, Error> {
+        Ok(self
+            .take(key)
+            .map(|v| v.vec2(bounds))
+            .transpose()?
+            .unwrap_or(default))
     }
 
     /// `key` as `[x, y, z]` within `bounds`, if present.

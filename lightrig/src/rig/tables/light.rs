@@ -1,15 +1,16 @@
 //! `[[light]]`: one light of the model (section 2): placement, shape,
-//! cuton/cutoff, dropoff, direction, properties, blockers and selection.
+//! cuton/cutoff, dropoff, direction, properties, the blockers, shadows and
+//! textures it uses, selection, and its fog and surface switches.
 
 use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
 use super::super::reader::{closest, Arity, Bounds, TableReader, TableSpec};
-use super::{default_up, error_at_first, parallel, read_edges, EDGE_CURVES};
+use super::frame::read_placement;
+use super::{error_at_first, read_edges, EDGE_CURVES};
 use crate::params::{
-    BlockerDesc, CutParams, EdgeCurve, LightDesc, LightParams, Placement, Rays, ShapeParams,
-    SideEdges,
+    CutParams, Document, EdgeCurve, LightDesc, LightParams, Rays, ShapeParams, SideEdges,
 };
-use glam::{Mat4, Vec2, Vec3};
+use glam::Vec2;
 
 /// Names a light may not have: the EXR layers of the output
 /// (case-sensitive, exact).
@@ -92,15 +93,21 @@ pub(crate) const SPEC: TableSpec = TableSpec {
         "rays",
         "ray_direction",
         "blockers",
+        "shadows",
+        "textures",
         "include",
         "exclude",
+        "fog",
+        "fog_scale",
+        "surfaces",
     ],
     supersedes,
 };
 
 /// Keys of a later layer that replace groups of earlier keys: `angle` and
 /// `width`/`height`; `transform` and `from`/`to`/`up`; `rays` and
-/// `ray_direction`; `shape = "none"` drops every shape key.
+/// `ray_direction`; `shape = "none"` drops every shape key; `fog = false`
+/// drops `fog_scale`.
 fn supersedes(key: &str, value: &Node) -> &'static [&'static str] {
     match key {
         "angle" => &["width", "height"],
@@ -110,15 +117,18 @@ fn supersedes(key: &str, value: &Node) -> &'static [&'static str] {
         "rays" => &["ray_direction"],
         "ray_direction" => &["rays"],
         "shape" if matches!(&value.kind, NodeKind::Str(s) if s == "none") => &SHAPE_KEYS,
+        "fog" if matches!(value.kind, NodeKind::Bool(false)) => &["fog_scale"],
         _ => &[],
     }
 }
 
-pub(crate) fn read(mut r: TableReader<'_>, blockers: &[BlockerDesc]) -> Result<LightDesc, Error> {
+/// Reads a light; `doc` holds the blockers, shadows and textures it may
+/// reference.
+pub(crate) fn read(mut r: TableReader<'_>, doc: &Document) -> Result<LightDesc, Error> {
     let name = r.name().to_owned();
     check_name(&r, &name)?;
     let enabled = r.bool_or("enabled", true)?;
-    let placement = read_placement(&mut r)?;
+    let placement = read_placement(&mut r, "a light")?;
     let shaped = r
         .word("shape", &[("superellipse", true), ("none", false)])?
         .unwrap_or(true);
@@ -157,9 +167,15 @@ pub(crate) fn read(mut r: TableReader<'_>, blockers: &[BlockerDesc]) -> Result<L
     let diffuse = r.f32_or("diffuse", n, d.diffuse)?;
     let specular = r.f32_or("specular", n, d.specular)?;
     let rays = read_rays(&mut r)?;
-    let blockers = read_blockers(&mut r, blockers)?;
+    let blocker_names: Vec<&str> = doc.blockers.iter().map(|b| b.name.as_str()).collect();
+    let blockers = read_refs(&mut r, "blockers", "blocker", &blocker_names)?;
+    let shadow_names: Vec<&str> = doc.shadows.iter().map(|s| s.name.as_str()).collect();
+    let shadows = read_refs(&mut r, "shadows", "shadow", &shadow_names)?;
+    let texture_names: Vec<&str> = doc.textures.iter().map(|t| t.name.as_str()).collect();
+    let textures = read_refs(&mut r, "textures", "texture", &texture_names)?;
     let include = r.globs_or("include", &["*"])?;
     let exclude = r.globs_or("exclude", &[])?;
+    let (fog, fog_scale, surfaces) = read_fog_switches(&mut r)?;
     r.finish()?;
     Ok(LightDesc {
         name,
@@ -185,7 +201,11 @@ pub(crate) fn read(mut r: TableReader<'_>, blockers: &[BlockerDesc]) -> Result<L
         blockers,
         include,
         exclude,
-        ..LightDesc::default()
+        shadows,
+        textures,
+        fog,
+        fog_scale,
+        surfaces,
     })
 }
 
@@ -208,78 +228,6 @@ fn check_name(r: &TableReader<'_>, name: &str) -> Result<(), Error> {
         )));
     }
     Ok(())
-}
-
-fn read_placement(r: &mut TableReader<'_>) -> Result<Placement, Error> {
-    let look_at = ["from", "to", "up"];
-    if let Some(t) = r.take("transform") {
-        if let Some(k) = look_at.iter().find(|k| r.has(k)) {
-            return Err(r.conflict(
-                "transform",
-                k,
-                "a light is placed by `from`/`to`/`up` or by `transform`, not both",
-            ));
-        }
-        let rows = t.array(4, "4 rows of 4 numbers (world_from_light, row-major)")?;
-        let mut m = [[0f32; 4]; 4];
-        for (row, v) in m.iter_mut().zip(&rows) {
-            for (x, e) in row.iter_mut().zip(v.array(4, "4 numbers")?) {
-                *x = e.f32(Bounds::ANY)?;
-            }
-        }
-        if m[3] != [0.0, 0.0, 0.0, 1.0] {
-            return Err(rows[3].error(
-                ErrorKind::InvalidValue,
-                "the last row must be [0, 0, 0, 1] (an affine transform)",
-            ));
-        }
-        // The file is row-major; glam's arrays are columns.
-        let world_from_light = Mat4::from_cols_array_2d(&m).transpose();
-        let columns = [
-            world_from_light.x_axis.truncate(),
-            world_from_light.y_axis.truncate(),
-            world_from_light.z_axis.truncate(),
-        ];
-        let scale: f32 = columns.iter().map(|c| c.length()).product();
-        let det = world_from_light.determinant();
-        // |det| relative to the column lengths: 1 for a rotation, 0 when
-        // the columns are dependent, whatever the overall scale.
-        let invertible = scale > 0.0 && (det / scale).abs() > 1e-6;
-        if !invertible {
-            return Err(t.error(
-                ErrorKind::Degenerate,
-                "the transform is singular (not invertible)",
-            ));
-        }
-        return Ok(Placement::Matrix(world_from_light));
-    }
-    let from = r.vec3("from", Bounds::ANY)?.unwrap_or(Vec3::ZERO);
-    let to = r.vec3("to", Bounds::ANY)?.unwrap_or(from - Vec3::Y);
-    let axis = to - from;
-    if axis.try_normalize().is_none() {
-        return Err(error_at_first(
-            r,
-            &["to", "from"],
-            ErrorKind::Degenerate,
-            format!("`to` is the same point as `from` {from}: the light has no axis"),
-        ));
-    }
-    let up = match r.take("up") {
-        None => default_up(axis),
-        Some(v) => {
-            let up = v.direction()?;
-            if parallel(axis, up) {
-                return Err(v
-                    .error(
-                        ErrorKind::Degenerate,
-                        format!("`up` {up} is parallel to the light's axis {axis}"),
-                    )
-                    .with_help("`up` sets the roll: give a direction across the axis"));
-            }
-            up
-        }
-    };
-    Ok(Placement::LookAt { from, to, up })
 }
 
 fn read_shape(r: &mut TableReader<'_>, edge_curve: EdgeCurve) -> Result<ShapeParams, Error> {
@@ -380,33 +328,66 @@ fn read_rays(r: &mut TableReader<'_>) -> Result<Rays, Error> {
     })
 }
 
-fn read_blockers(r: &mut TableReader<'_>, blockers: &[BlockerDesc]) -> Result<Vec<String>, Error> {
-    let Some(v) = r.take("blockers") else {
+/// `fog`, `fog_scale` and `surfaces`. A light that lights neither
+/// surfaces nor fog is a conflict (`enabled = false` mutes a light), and so
+/// is a fog scale on a light that does not scatter in fog.
+fn read_fog_switches(r: &mut TableReader<'_>) -> Result<(bool, f32, bool), Error> {
+    let d = LightDesc::default();
+    let fog = r.bool_or("fog", d.fog)?;
+    if !fog && r.has("fog_scale") {
+        return Err(r.conflict(
+            "fog_scale",
+            "fog = false",
+            "the light does not scatter in fog",
+        ));
+    }
+    let fog_scale = r.f32_or("fog_scale", Bounds::NON_NEG, d.fog_scale)?;
+    let surfaces = r.bool_or("surfaces", d.surfaces)?;
+    if !fog && !surfaces {
+        return Err(r
+            .conflict(
+                "surfaces",
+                "fog = false",
+                "the light would light neither surfaces nor fog",
+            )
+            .with_help("to mute a light, write `enabled = false`"));
+    }
+    Ok((fog, fog_scale, surfaces))
+}
+
+/// A list of names under `key` (one string or an array), each naming a
+/// `[[kind]]` table of `existing`, none twice.
+fn read_refs(
+    r: &mut TableReader<'_>,
+    key: &str,
+    kind: &str,
+    existing: &[&str],
+) -> Result<Vec<String>, Error> {
+    let Some(v) = r.take(key) else {
         return Ok(Vec::new());
     };
     let mut names: Vec<String> = Vec::new();
     for (name, item) in v.strings()? {
-        if !blockers.iter().any(|b| b.name == name) {
-            let help = match closest(name, blockers.iter().map(|b| b.name.as_str())) {
+        if !existing.contains(&name) {
+            let help = match closest(name, existing.iter().copied()) {
                 Some(best) => format!("did you mean {best:?}?"),
-                None if blockers.is_empty() => "define it in a [[blocker]] table".to_owned(),
+                None if existing.is_empty() => format!("define it in a [[{kind}]] table"),
                 None => {
-                    let all: Vec<String> =
-                        blockers.iter().map(|b| format!("{:?}", b.name)).collect();
-                    format!("the blockers are {}", all.join(", "))
+                    let all: Vec<String> = existing.iter().map(|n| format!("{n:?}")).collect();
+                    format!("the {kind}s are {}", all.join(", "))
                 }
             };
             return Err(item
                 .error(
                     ErrorKind::UnknownReference,
-                    format!("no [[blocker]] named {name:?}"),
+                    format!("no [[{kind}]] named {name:?}"),
                 )
                 .with_help(help));
         }
         if names.iter().any(|n| n == name) {
             return Err(item.error(
                 ErrorKind::DuplicateName,
-                format!("blocker {name:?} is listed twice"),
+                format!("{kind} {name:?} is listed twice"),
             ));
         }
         names.push(name.to_owned());

@@ -4,15 +4,20 @@
 
 pub(crate) mod blocker;
 pub(crate) mod camera;
+pub(crate) mod fog;
+pub(crate) mod frame;
 pub(crate) mod light;
 pub(crate) mod material;
 pub(crate) mod object;
 pub(crate) mod render;
+pub(crate) mod shadow;
+pub(crate) mod texture;
 
 use super::error::{Error, ErrorKind};
 use super::reader::{Bounds, TableReader};
 use crate::params::{EdgeCurve, SideEdges};
 use glam::Vec3;
+use std::path::PathBuf;
 
 /// The edge curves as spelled in files.
 pub(crate) const EDGE_CURVES: [(&str, EdgeCurve); 3] = [
@@ -74,4 +79,19 @@ pub(crate) fn error_at_first(
         Some(v) => v.error(kind, message),
         None => r.header_error(kind, message),
     }
+}
+
+/// `key` as a file path, if present: a non-empty string, resolved against
+/// the folder of the file that sets it (absolute paths are kept). Whether
+/// the file exists is for whoever reads it (the renderer names the path
+/// when it cannot).
+pub(crate) fn read_path(r: &mut TableReader<'_>, key: &str) -> Result<Option<PathBuf>, Error> {
+    let Some(v) = r.take(key) else {
+        return Ok(None);
+    };
+    let file = v.str()?;
+    if file.is_empty() {
+        return Err(v.error(ErrorKind::InvalidValue, "the file name is empty"));
+    }
+    Ok(Some(r.folder_of(&v).join(file)))
 }

@@ -1,0 +1,189 @@
+//! Placement and projection frames: the `from`/`to`/`up`/`transform` keys
+//! every placed thing shares (lights, shadow cameras, texture frames), and
+//! the frame keys of `[[shadow]]` and `[[texture]]` (section 2.3's and
+//! 2.4's "cheated" origins and directions).
+
+use super::super::error::{Error, ErrorKind};
+use super::super::node::{Node, NodeKind};
+use super::super::reader::{Bounds, TableReader};
+use super::{default_up, error_at_first, parallel};
+use crate::params::{FrameDesc, Placement, Projection};
+use glam::{Mat4, Vec2, Vec3};
+
+/// The keys of a frame of its own; any one of them gives the table a
+/// frame (`FrameDesc`), none leaves it to its light.
+pub(crate) const FRAME_KEYS: [&str; 9] = [
+    "from",
+    "to",
+    "up",
+    "transform",
+    "projection",
+    "width",
+    "height",
+    "angle",
+    "shear",
+];
+
+/// The frame keys of a later layer that replace groups of earlier keys:
+/// `angle` and `width`/`height`; `transform` and `from`/`to`/`up`;
+/// `projection = "parallel"` drops `angle`.
+pub(crate) fn frame_supersedes(key: &str, value: &Node) -> &'static [&'static str] {
+    match key {
+        "angle" => &["width", "height"],
+        "width" | "height" => &["angle"],
+        "transform" => &["from", "to", "up"],
+        "from" | "to" | "up" => &["transform"],
+        "projection" if matches!(&value.kind, NodeKind::Str(s) if s == "parallel") => &["angle"],
+        _ => &[],
+    }
+}
+
+/// `from`/`to`/`up` (defaults: the origin, straight down, +Y or −Z for a
+/// vertical axis) or `transform` (4 rows, row-major `world_from_local`,
+/// affine and invertible). `what` names the thing placed in the conflict
+/// message ("a light").
+pub(crate) fn read_placement(r: &mut TableReader<'_>, what: &str) -> Result<Placement, Error> {
+    let look_at = ["from", "to", "up"];
+    if let Some(t) = r.take("transform") {
+        if let Some(k) = look_at.iter().find(|k| r.has(k)) {
+            return Err(r.conflict(
+                "transform",
+                k,
+                &format!("{what} is placed by `from`/`to`/`up` or by `transform`, not both"),
+            ));
+        }
+        let rows = t.array(4, "4 rows of 4 numbers (world_from_light, row-major)")?;
+        let mut m = [[0f32; 4]; 4];
+        for (row, v) in m.iter_mut().zip(&rows) {
+            for (x, e) in row.iter_mut().zip(v.array(4, "4 numbers")?) {
+                *x = e.f32(Bounds::ANY)?;
+            }
+        }
+        if m[3] != [0.0, 0.0, 0.0, 1.0] {
+            return Err(rows[3].error(
+                ErrorKind::InvalidValue,
+                "the last row must be [0, 0, 0, 1] (an affine transform)",
+            ));
+        }
+        // The file is row-major; glam's arrays are columns.
+        let world_from_light = Mat4::from_cols_array_2d(&m).transpose();
+        let columns = [
+            world_from_light.x_axis.truncate(),
+            world_from_light.y_axis.truncate(),
+            world_from_light.z_axis.truncate(),
+        ];
+        let scale: f32 = columns.iter().map(|c| c.length()).product();
+        let det = world_from_light.determinant();
+        // |det| relative to the column lengths: 1 for a rotation, 0 when
+        // the columns are dependent, whatever the overall scale.
+        let invertible = scale > 0.0 && (det / scale).abs() > 1e-6;
+        if !invertible {
+            return Err(t.error(
+                ErrorKind::Degenerate,
+                "the transform is singular (not invertible)",
+            ));
+        }
+        return Ok(Placement::Matrix(world_from_light));
+    }
+    let from = r.vec3("from", Bounds::ANY)?.unwrap_or(Vec3::ZERO);
+    let to = r.vec3("to", Bounds::ANY)?.unwrap_or(from - Vec3::Y);
+    let axis = to - from;
+    if axis.try_normalize().is_none() {
+        return Err(error_at_first(
+            r,
+            &["to", "from"],
+            ErrorKind::Degenerate,
+            format!("`to` is the same point as `from` {from}: {what} has no axis"),
+        ));
+    }
+    let up = match r.take("up") {
+        None => default_up(axis),
+        Some(v) => {
+            let up = v.direction()?;
+            if parallel(axis, up) {
+                return Err(v
+                    .error(
+                        ErrorKind::Degenerate,
+                        format!("`up` {up} is parallel to the axis {axis}"),
+                    )
+                    .with_help("`up` sets the roll: give a direction across the axis"));
+            }
+            up
+        }
+    };
+    Ok(Placement::LookAt { from, to, up })
+}
+
+/// The frame keys ([`FRAME_KEYS`]) of a `[[shadow]]` (`what` = "a shadow
+/// camera") or `[[texture]]`: `None` when none is set. A frame of its own
+/// needs `from` or `transform`; its window is `width` and `height` (both
+/// positive: tangents for perspective, world units for parallel) or `angle`
+/// (perspective only, a half-angle in degrees), or neither (the light's
+/// window); `shear` is `[sx, sy]`.
+pub(crate) fn read_frame(r: &mut TableReader<'_>, what: &str) -> Result<Option<FrameDesc>, Error> {
+    if !FRAME_KEYS.iter().any(|k| r.has(k)) {
+        return Ok(None);
+    }
+    if !r.has("from") && !r.has("transform") {
+        let set = FRAME_KEYS.iter().find(|k| r.has(k)).copied().unwrap_or("");
+        return Err(r
+            .missing("from", &format!("where {what} sits"))
+            .with_help(format!(
+                "`{set}` gives {what} of its own, which needs `from` (and `to`) or \
+                 `transform`; without any of these keys it is its light's"
+            )));
+    }
+    let placement = read_placement(r, what)?;
+    let projection = r
+        .word(
+            "projection",
+            &[
+                ("perspective", Projection::Perspective),
+                ("parallel", Projection::Parallel),
+            ],
+        )?
+        .unwrap_or(Projection::Perspective);
+    if r.has("angle") {
+        if let Some(k) = ["width", "height"].iter().find(|k| r.has(k)) {
+            return Err(r.conflict(
+                "angle",
+                k,
+                "`angle` sets both width and height (to tan(angle))",
+            ));
+        }
+        if projection == Projection::Parallel {
+            return Err(r
+                .conflict(
+                    "angle",
+                    "projection = \"parallel\"",
+                    "a parallel projection has no angle",
+                )
+                .with_help("give the window's half-size in world units: `width` and `height`"));
+        }
+    }
+    let window = Bounds::POSITIVE;
+    let half_size = match r.f32("angle", Bounds::new(0.0, true, 90.0, true).unit("degrees"))? {
+        Some(deg) => Some(Vec2::splat(deg.to_radians().tan())),
+        None => match (r.f32("width", window)?, r.f32("height", window)?) {
+            (Some(w), Some(h)) => Some(Vec2::new(w, h)),
+            (None, None) => None,
+            (Some(_), None) => {
+                return Err(r.missing("height", "the window's half-height; `width` needs it"))
+            }
+            (None, Some(_)) => {
+                return Err(r.missing("width", "the window's half-width; `height` needs it"))
+            }
+        },
+    };
+    let shear = r
+        .take("shear")
+        .map(|v| v.vec2(Bounds::ANY))
+        .transpose()?
+        .unwrap_or(Vec2::ZERO);
+    Ok(Some(FrameDesc {
+        placement,
+        projection,
+        half_size,
+        shear,
+    }))
+}

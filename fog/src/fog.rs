@@ -1,6 +1,6 @@
 //! The fog medium and its single-scattering march.
 
-use crate::height::phi;
+use crate::height::HeightSteps;
 use crate::{Error, HeightFalloff, Phase, Sampling};
 use glam::Vec3;
 
@@ -288,21 +288,22 @@ impl Fog {
             let h = (b - a) / strata as f32;
             let done = match (self.extinction, self.height) {
                 (false, None) => {
-                    march.span::<false, _, _>(a, h, strata, &mut light, |_| self.density * h)
+                    let dtau = self.density * h;
+                    march.span::<false, _, _, _>(a, h, strata, &mut light, |_| dtau, |_| 0.0)
                 }
                 (true, None) => {
-                    march.span::<true, _, _>(a, h, strata, &mut light, |_| self.density * h)
+                    // The same optical depth for every stratum of the span.
+                    let dtau = self.density * h;
+                    let absorbed = absorbed(dtau);
+                    march.span::<true, _, _, _>(a, h, strata, &mut light, |_| dtau, |_| absorbed)
                 }
                 (ext, Some(hf)) => {
-                    let phi_h = phi(hf.rate() * dir.y.abs(), h);
-                    let depth = |ta: f32| {
-                        let y = origin.y + dir.y * ta;
-                        self.density * hf.relative_depth_with(y, dir.y, h, phi_h)
-                    };
+                    let mut steps = HeightSteps::new(hf, origin.y + dir.y * a, dir.y, h);
+                    let depth = |i| self.density * steps.depth(i);
                     if ext {
-                        march.span::<true, _, _>(a, h, strata, &mut light, depth)
+                        march.span::<true, _, _, _>(a, h, strata, &mut light, depth, absorbed)
                     } else {
-                        march.span::<false, _, _>(a, h, strata, &mut light, depth)
+                        march.span::<false, _, _, _>(a, h, strata, &mut light, depth, |_| 0.0)
                     }
                 }
             };
@@ -327,38 +328,41 @@ struct March<'a> {
 }
 
 impl March<'_> {
-    /// Marches `strata` strata of length `h` from `a`; `depth(t)` is the
-    /// optical depth of the stratum starting at `t`. Returns true when the
-    /// transmittance has reached exactly 0, so nothing further can count.
+    /// Marches `strata` strata of length `h` from `a`. `depth(i)` is the
+    /// optical depth of stratum `i` (called once for each, in order) and
+    /// `absorbed(τ)` is `1 − e^{−τ}` for such a depth (extinction only).
+    /// Returns true when the transmittance has reached exactly 0, so nothing
+    /// further can count.
     #[inline(always)]
-    fn span<const EXT: bool, F, D>(
+    fn span<const EXT: bool, F, D, A>(
         &mut self,
         a: f32,
         h: f32,
         strata: u32,
         light: &mut F,
-        depth: D,
+        mut depth: D,
+        absorbed: A,
     ) -> bool
     where
         F: FnMut(Vec3) -> Option<(Vec3, Vec3)>,
-        D: Fn(f32) -> f32,
+        D: FnMut(u32) -> f32,
+        A: Fn(f32) -> f32,
     {
         if EXT {
             // Spans may leave gaps: restart from the closed form.
             self.transmittance = (-self.fog.optical_depth(self.origin, self.dir, a)).exp();
         }
         for i in 0..strata {
-            let ta = a + i as f32 * h;
-            let dtau = depth(ta);
+            let dtau = depth(i);
             let weight = if EXT {
                 // T(ta) − T(tb), exactly the integral of σ·T over the stratum.
-                let w = self.transmittance * -(-dtau).exp_m1();
+                let w = self.transmittance * absorbed(dtau);
                 self.transmittance -= w;
                 w
             } else {
                 dtau
             };
-            let t = ta + self.jitter * h;
+            let t = a + (i as f32 + self.jitter) * h;
             if let Some((color, to_light)) = light(self.origin + self.dir * t) {
                 let factor = self.fog.phase.factor(-to_light.dot(self.dir));
                 self.sum += color * (factor * weight);
@@ -368,5 +372,38 @@ impl March<'_> {
             }
         }
         false
+    }
+}
+
+/// `1 − e^{−τ}` for an optical depth `τ >= 0`: the fraction of the light
+/// absorbed over it. A short series for small `τ` (relative error below
+/// 1e-9 from truncation, so f32 rounding dominates), `exp_m1` beyond.
+#[inline]
+fn absorbed(tau: f32) -> f32 {
+    if tau < 0.125 {
+        // Horner on x − x²/2 + x³/6 − x⁴/24 + x⁵/120 − x⁶/720, with
+        // multiplications only (a division by 3 would not be).
+        let x = tau;
+        const C: [f32; 6] = [1.0, -0.5, 1.0 / 6.0, -1.0 / 24.0, 1.0 / 120.0, -1.0 / 720.0];
+        x * (C[0] + x * (C[1] + x * (C[2] + x * (C[3] + x * (C[4] + x * C[5])))))
+    } else {
+        -(-tau).exp_m1()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::absorbed;
+
+    #[test]
+    fn absorbed_matches_the_exponential() {
+        for i in 0..=4000 {
+            let tau = i as f32 * 1e-4;
+            let want = -(-f64::from(tau)).exp_m1();
+            let got = f64::from(absorbed(tau));
+            assert!((got - want).abs() <= 2e-7 * want, "{tau}: {got} vs {want}");
+        }
+        assert_eq!(absorbed(0.0), 0.0);
+        assert_eq!(absorbed(f32::INFINITY), 1.0);
     }
 }

@@ -108,6 +108,82 @@ impl HeightFalloff {
     }
 }
 
+/// The relative optical depths of successive strata of length `h` along a
+/// ray, for a march: [`HeightFalloff::relative_depth`] of each, but with the
+/// exponential carried from one stratum to the next by a constant ratio
+/// while the strata stay above the base (recomputed exactly every
+/// [`HeightSteps::RESYNC`] strata, so rounding cannot build up), instead of
+/// one `exp` per stratum.
+pub(crate) struct HeightSteps {
+    falloff: HeightFalloff,
+    /// Height above the base at the start of stratum 0.
+    z_start: f32,
+    /// Climb per stratum.
+    dz: f32,
+    dy: f32,
+    h: f32,
+    /// `phi(rate·|dy|, h)`.
+    phi_h: f32,
+    /// `exp(−rate·dz)`: the ratio of the exponential from one stratum
+    /// boundary to the next.
+    ratio: f32,
+    /// `phi_h`, times `ratio` when descending (the lower end of a
+    /// descending stratum is its far end).
+    anchor: f32,
+    /// `exp(−rate·z)` at the start of the next stratum, when `fresh > 0`.
+    start: f32,
+    /// How many more strata may reuse `start` before an exact recompute.
+    fresh: u32,
+}
+
+impl HeightSteps {
+    /// How many strata the ratio may carry the exponential before it is
+    /// recomputed from scratch.
+    const RESYNC: u32 = 16;
+
+    /// Strata of length `h` from height `y0`, climbing `dy` per unit.
+    pub(crate) fn new(falloff: HeightFalloff, y0: f32, dy: f32, h: f32) -> Self {
+        let phi_h = phi(falloff.rate * dy.abs(), h);
+        let ratio = (-falloff.rate * dy * h).exp();
+        HeightSteps {
+            falloff,
+            z_start: y0 - falloff.base,
+            dz: dy * h,
+            dy,
+            h,
+            phi_h,
+            ratio,
+            anchor: if dy < 0.0 { phi_h * ratio } else { phi_h },
+            start: 0.0,
+            fresh: 0,
+        }
+    }
+
+    /// The relative optical depth of stratum `i`; call for `i = 0, 1, …` in
+    /// order.
+    #[inline]
+    pub(crate) fn depth(&mut self, i: u32) -> f32 {
+        let z0 = self.z_start + i as f32 * self.dz;
+        let z1 = z0 + self.dz;
+        if z0 >= 0.0 && z1 >= 0.0 && self.anchor.is_finite() {
+            if self.fresh == 0 {
+                self.start = (-self.falloff.rate * z0).exp();
+                self.fresh = Self::RESYNC;
+            }
+            // exp(−rate·min(z0, z1)) · phi_h; both ends are <= 1 here.
+            let depth = self.start * self.anchor;
+            self.start *= self.ratio;
+            self.fresh -= 1;
+            depth
+        } else {
+            self.fresh = 0;
+            let y0 = z0 + self.falloff.base;
+            self.falloff
+                .relative_depth_with(y0, self.dy, self.h, self.phi_h)
+        }
+    }
+}
+
 /// `∫₀^len exp(−k·u) du` for `k >= 0`, `len >= 0` (either may be +∞ as long
 /// as not both make it infinite): `(1 − e^{−k·len}) / k`, and `len` when
 /// `k = 0`. Accurate for small `k·len` (uses `exp_m1`).
@@ -177,5 +253,31 @@ mod tests {
         // Reaching the base: ≈ 1/rate of exponential plus the rest.
         let d = h.relative_depth(100.0, -1.0, 150.0);
         assert!((d - 51.0).abs() < 1e-3, "{d}");
+    }
+
+    #[test]
+    fn steps_match_the_closed_form_stratum_by_stratum() {
+        // Rays climbing, descending and level; above, below and across the
+        // base; steep enough that the descending ratio overflows.
+        let cases = [
+            (0.0, 0.5, 3.0, 0.3, 0.1, 200),
+            (0.0, 0.5, 3.0, -0.3, 0.1, 200),
+            (0.0, 0.5, -2.0, 0.4, 0.25, 100),
+            (1.0, 2.0, 1.5, 0.0, 0.5, 10),
+            (0.0, 3.0, 40.0, -1.0, 40.0, 3),
+            (-1.0, 0.0, 5.0, -0.9, 0.1, 100),
+        ];
+        for (base, rate, y0, dy, h, n) in cases {
+            let f = HeightFalloff::new(base, rate).unwrap();
+            let mut steps = HeightSteps::new(f, y0, dy, h);
+            for i in 0..n {
+                let got = steps.depth(i);
+                let want = f.relative_depth(y0 + dy * h * i as f32, dy, h);
+                assert!(
+                    (got - want).abs() <= 1e-5 * want + 1e-12,
+                    "{base} {rate} {y0} {dy} {h} stratum {i}: {got} vs {want}"
+                );
+            }
+        }
     }
 }

@@ -17,8 +17,10 @@ use crate::Error;
 ///
 /// The integral of `σ` along a straight ray has a closed form (an
 /// exponential in `t` above the base, a constant below, split where the ray
-/// crosses the base), so height falloff costs one `exp` per step of the
-/// march and nothing extra in [`crate::Fog::optical_depth`].
+/// crosses the base), so [`crate::Fog::optical_depth`] costs an `exp` or
+/// two, and the march integrates the density exactly over each stratum for
+/// a multiplication per stratum (the exponential is carried from one
+/// stratum to the next by a constant ratio, recomputed every 16 strata).
 ///
 /// Invariants, checked by [`HeightFalloff::new`]: `base` finite, `rate`
 /// finite and >= 0.

@@ -718,7 +718,8 @@ pub struct TextureDesc {
     pub wrap: Wrap,
     /// Texture-space scale, applied as `st · scale + offset`. Default (1, 1).
     pub scale: Vec2,
-    /// Texture-space offset. Default (0, 0).
+    /// Texture-space offset. Default (0, 0). Always (0, 0) for noise: a
+    /// noise's `offset` key sets [`TextureKind::Noise`]'s own offset.
     pub offset: Vec2,
     /// Filter width (texture units) at `near_depth`. Default 0.
     pub near_blur: f32,

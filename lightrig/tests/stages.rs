@@ -113,7 +113,13 @@ fn cookie_pattern_lands_where_the_frame_says() {
             invert: false,
         },
     );
-    let l = compile(&key(&["half"], &[]), &[cookie.clone()], &[], &[], &cache);
+    let l = compile(
+        &key(&["half"], &[]),
+        std::slice::from_ref(&cookie),
+        &[],
+        &[],
+        &cache,
+    );
     // s runs toward the light's right (−x): +x (left) is s < 0.5, black.
     // (Texel centres at s = 1/8, 3/8, 5/8, 7/8: probe between same-valued
     // texels, x = ±0.2 → s = 0.3 and 0.7.)

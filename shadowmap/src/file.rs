@@ -10,6 +10,7 @@ use exr::prelude::{
 use glam::{Mat4, Vec2};
 use projector::{Frame, Projection};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 /// `shadowmap.worldFromFrame`: the frame's `world_from_frame` matrix,
 /// `m44f`, 16 floats in glam's column-major order.

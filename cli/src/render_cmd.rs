@@ -73,7 +73,10 @@ fn parse_crop(s: &str) -> Result<Window, String> {
     match v[..] {
         [x0, y0, x1, y1] if x0 < x1 && y0 < y1 => Ok(Window { x0, y0, x1, y1 }),
         [_, _, _, _] => Err("the window is empty (need X0 < X1 and Y0 < Y1)".into()),
-        _ => Err(format!("expected four numbers X0,Y0,X1,Y1, got {}", v.len())),
+        _ => Err(format!(
+            "expected four numbers X0,Y0,X1,Y1, got {}",
+            v.len()
+        )),
     }
 }
 
@@ -123,10 +126,12 @@ pub fn run(args: RenderArgs) -> miette::Result<()> {
         progress: !args.quiet && std::io::stderr().is_terminal(),
     };
     let frame = render::render(&scene, &options).map_err(|e| miette!("{e}"))?;
+    let writing = Instant::now();
     render::write_exr(&frame, &args.output).map_err(|e| miette!("{e}"))?;
     if let Some(png) = &args.png {
         render::write_png(&frame, png).map_err(|e| miette!("{e}"))?;
     }
+    let writing = writing.elapsed();
 
     if !args.quiet {
         let s = scene.stats();
@@ -138,7 +143,7 @@ pub fn run(args: RenderArgs) -> miette::Result<()> {
             format!(" (crop {},{},{},{})", w.x0, w.y0, w.x1, w.y1)
         };
         eprintln!(
-            "{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s on {} threads, {:.2} M camera rays/s, total {:.3} s -> {}",
+            "{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s on {} threads, {:.2} M camera rays/s, writing {:.3} s, total {:.3} s -> {}",
             frame.width,
             frame.height,
             r.spp,
@@ -148,6 +153,7 @@ pub fn run(args: RenderArgs) -> miette::Result<()> {
             r.time.as_secs_f64(),
             r.threads,
             r.rays_per_second() / 1e6,
+            writing.as_secs_f64(),
             wall.elapsed().as_secs_f64(),
             args.output.display(),
         );
@@ -182,7 +188,12 @@ mod tests {
     fn crop_parsing() {
         assert_eq!(
             parse_crop("1, 2,30,40"),
-            Ok(Window { x0: 1, y0: 2, x1: 30, y1: 40 })
+            Ok(Window {
+                x0: 1,
+                y0: 2,
+                x1: 30,
+                y1: 40
+            })
         );
         assert!(parse_crop("5,5,5,9").is_err());
         assert!(parse_crop("1,2,3").is_err());
@@ -196,7 +207,12 @@ mod tests {
         let png = dir.path().join("fig02.png");
         let mut a = args(fig02(), exr.clone());
         a.png = Some(png.clone());
-        a.crop = Some(Window { x0: 4, y0: 2, x1: 20, y1: 12 });
+        a.crop = Some(Window {
+            x0: 4,
+            y0: 2,
+            x1: 20,
+            y1: 12,
+        });
         run(a).unwrap();
         assert!(std::fs::metadata(&exr).unwrap().len() > 0);
         let header = std::fs::read(&png).unwrap();
@@ -213,7 +229,12 @@ mod tests {
         std::fs::write(&exr, b"old").unwrap();
 
         let mut a = args(fig02(), exr.clone());
-        a.crop = Some(Window { x0: 0, y0: 0, x1: 64, y1: 8 });
+        a.crop = Some(Window {
+            x0: 0,
+            y0: 0,
+            x1: 64,
+            y1: 8,
+        });
         let e = format!("{:?}", run(a).unwrap_err());
         assert!(e.contains("crop") && e.contains("leaves the image"), "{e}");
 
@@ -222,10 +243,16 @@ mod tests {
         let e = format!("{:?}", run(a).unwrap_err());
         assert!(e.contains("render.width"), "{e}");
 
-        let e = format!("{:?}", run(args(fig02(), dir.path().join("no/dir/x.exr"))).unwrap_err());
+        let e = format!(
+            "{:?}",
+            run(args(fig02(), dir.path().join("no/dir/x.exr"))).unwrap_err()
+        );
         assert!(e.contains("no/dir/x.exr"), "{e}");
 
-        let e = format!("{:?}", run(args(dir.path().join("nope.rig"), exr.clone())).unwrap_err());
+        let e = format!(
+            "{:?}",
+            run(args(dir.path().join("nope.rig"), exr.clone())).unwrap_err()
+        );
         assert!(e.contains("nope.rig"), "{e}");
 
         let bad = dir.path().join("bad.rig");

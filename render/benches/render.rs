@@ -15,7 +15,11 @@ fn bvh_build(c: &mut Criterion) {
 
 fn camera_rays(c: &mut Criterion) {
     let scene = render::Scene::from_document(&fig02::fig02(160, 120, 1)).unwrap();
-    let options = render::RenderOptions { threads: 0, crop: None, progress: false };
+    let options = render::RenderOptions {
+        threads: 0,
+        crop: None,
+        progress: false,
+    };
     let mut group = c.benchmark_group("fig02 160x120 1spp");
     group.throughput(criterion::Throughput::Elements(160 * 120));
     group.bench_function("render (camera rays)", |b| {

@@ -152,7 +152,12 @@ mod tests {
     #[test]
     fn centre_ray_looks_at_the_aim_point_and_row_zero_is_the_top() {
         let fov = 60f32.to_radians();
-        let cam = Camera::new(&desc(CameraProjection::Perspective { fov_y: fov }), 200, 100).unwrap();
+        let cam = Camera::new(
+            &desc(CameraProjection::Perspective { fov_y: fov }),
+            200,
+            100,
+        )
+        .unwrap();
         let c = cam.ray(100.0, 50.0);
         assert!((c.direction - Vec3::NEG_Z).length() < 1e-6);
         // Top edge centre: up by half the fov.
@@ -163,12 +168,20 @@ mod tests {
         assert!(right.x > 0.0);
         let (px, py) = cam.project(Vec3::new(0.3, 1.2, -1.0)).unwrap();
         let back = cam.ray(px, py).direction;
-        assert!((back - (Vec3::new(0.3, 1.2, -1.0) - Vec3::new(0.0, 1.0, 5.0)).normalize()).length() < 1e-5);
+        assert!(
+            (back - (Vec3::new(0.3, 1.2, -1.0) - Vec3::new(0.0, 1.0, 5.0)).normalize()).length()
+                < 1e-5
+        );
     }
 
     #[test]
     fn orthographic_rays_are_parallel_and_span_the_height() {
-        let cam = Camera::new(&desc(CameraProjection::Orthographic { height: 4.0 }), 100, 100).unwrap();
+        let cam = Camera::new(
+            &desc(CameraProjection::Orthographic { height: 4.0 }),
+            100,
+            100,
+        )
+        .unwrap();
         let a = cam.ray(50.0, 0.0);
         let b = cam.ray(50.0, 100.0);
         assert_eq!(a.direction, b.direction);

@@ -47,7 +47,9 @@ pub enum RenderError {
         what: String,
     },
     /// An object names a material that no `[[material]]` table defines.
-    #[error("{file}: object `{object}`: material = \"{material}\": no [[material]] table has that name")]
+    #[error(
+        "{file}: object `{object}`: material = \"{material}\": no [[material]] table has that name"
+    )]
     UnknownMaterial {
         /// The `.rig` file.
         file: String,

@@ -46,6 +46,7 @@
 //!     blockers: vec![],
 //!     include: vec!["*".into()],
 //!     exclude: vec![],
+//!     ..LightDesc::default()
 //! };
 //! let floor = ObjectDesc {
 //!     name: "floor".into(),

@@ -4,7 +4,10 @@
 //! interrupted write never destroys an earlier image.
 //!
 //! # EXR layout (`../shared/DECISIONS.md`)
-//! One part, ZIP-compressed scanlines, channels:
+//! One part, ZIP-compressed single scanlines (measured at 1920 x 1080 with
+//! three lights: the same 31 MB as 16-line ZIP blocks in 40 % of the time;
+//! PIZ was as slow as 16-line ZIP and larger, RLE twice the size),
+//! channels:
 //! - `R G B A`: the beauty, 32-bit float (so every viewer shows it);
 //! - `<light>.R <light>.G <light>.B` per light, 16-bit half float;
 //! - `Z` (32-bit), `N.X N.Y N.Z` (32-bit), `id` (32-bit float, −1 on a
@@ -25,7 +28,8 @@ pub fn write_exr(frame: &Frame, path: &Path) -> std::result::Result<(), RenderEr
     let n = w.pixels();
     let mut channels: Vec<AnyChannel<FlatSamples>> = Vec::new();
     let f32s = |f: &dyn Fn(usize) -> f32| FlatSamples::F32((0..n).map(f).collect());
-    let f16s = |f: &dyn Fn(usize) -> f32| FlatSamples::F16((0..n).map(|i| f16::from_f32(f(i))).collect());
+    let f16s =
+        |f: &dyn Fn(usize) -> f32| FlatSamples::F16((0..n).map(|i| f16::from_f32(f(i))).collect());
     for (c, name) in ["R", "G", "B", "A"].iter().enumerate() {
         channels.push(AnyChannel::new(*name, f32s(&|i| frame.beauty[i][c])));
     }
@@ -34,7 +38,10 @@ pub fn write_exr(frame: &Frame, path: &Path) -> std::result::Result<(), RenderEr
             let name = format!("{}.{suffix}", layer.name);
             let text = Text::new_or_none(&name).ok_or_else(|| RenderError::Output {
                 path: path.to_path_buf(),
-                message: format!("light `{}` cannot name an EXR channel (non-ASCII or too long)", layer.name),
+                message: format!(
+                    "light `{}` cannot name an EXR channel (non-ASCII or too long)",
+                    layer.name
+                ),
             })?;
             channels.push(AnyChannel::new(text, f16s(&|i| layer.pixels[i][c])));
         }
@@ -44,14 +51,23 @@ pub fn write_exr(frame: &Frame, path: &Path) -> std::result::Result<(), RenderEr
         channels.push(AnyChannel::new(*name, f32s(&|i| frame.normal[i][c])));
     }
     channels.push(AnyChannel::new("id", f32s(&|i| frame.id[i])));
-    channels.push(AnyChannel::new("ultraviolet", f32s(&|i| frame.ultraviolet[i])));
+    channels.push(AnyChannel::new(
+        "ultraviolet",
+        f32s(&|i| frame.ultraviolet[i]),
+    ));
 
-    let mut attributes = LayerAttributes::default();
-    attributes.layer_position = Vec2(w.x0 as i32, w.y0 as i32);
+    let attributes = LayerAttributes {
+        layer_position: Vec2(w.x0 as i32, w.y0 as i32),
+        ..LayerAttributes::default()
+    };
     let layer = Layer::new(
         (w.width() as usize, w.height() as usize),
         attributes,
-        Encoding::SMALL_LOSSLESS,
+        Encoding {
+            compression: Compression::ZIP1,
+            blocks: Blocks::ScanLines,
+            line_order: LineOrder::Increasing,
+        },
         AnyChannels::sort(channels.into_iter().collect()),
     );
     let image = Image::new(
@@ -84,7 +100,12 @@ pub fn write_png(frame: &Frame, path: &Path) -> std::result::Result<(), RenderEr
         use image::ImageEncoder;
         let mut out = BufWriter::new(file);
         image::codecs::png::PngEncoder::new(&mut out)
-            .write_image(&bytes, w.width(), w.height(), image::ExtendedColorType::Rgb8)
+            .write_image(
+                &bytes,
+                w.width(),
+                w.height(),
+                image::ExtendedColorType::Rgb8,
+            )
             .map_err(|e| e.to_string())?;
         out.flush().map_err(|e| e.to_string())
     })
@@ -94,7 +115,11 @@ pub fn write_png(frame: &Frame, path: &Path) -> std::result::Result<(), RenderEr
 /// nearest; NaN goes to 0.
 #[must_use]
 pub fn to_srgb8(linear: f32) -> u8 {
-    let c = if linear.is_nan() { 0.0 } else { linear.clamp(0.0, 1.0) };
+    let c = if linear.is_nan() {
+        0.0
+    } else {
+        linear.clamp(0.0, 1.0)
+    };
     let s = if c <= 0.003_130_8 {
         12.92 * c
     } else {
@@ -126,7 +151,12 @@ fn write_atomically(
         .prefix(&format!(".{name}."))
         .suffix(".tmp")
         .tempfile_in(dir)
-        .map_err(|e| fail(format!("cannot create a temporary file in {}: {e}", dir.display())))?;
+        .map_err(|e| {
+            fail(format!(
+                "cannot create a temporary file in {}: {e}",
+                dir.display()
+            ))
+        })?;
     write(tmp.as_file()).map_err(fail)?;
     tmp.as_file().sync_all().map_err(|e| fail(e.to_string()))?;
     // tempfile creates the file private (0600); give the image the mode of

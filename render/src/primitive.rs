@@ -217,12 +217,39 @@ mod tests {
     fn closed_primitives_face_out_and_have_the_right_volume() {
         let pi = std::f32::consts::PI;
         let cases = [
-            (Primitive::Box { size: Vec3::new(1.0, 2.0, 3.0) }, 6.0, 12),
-            (Primitive::Sphere { radius: 1.0 }, 4.0 / 3.0 * pi, 2 * 64 * 31),
-            (Primitive::Cylinder { radius: 1.0, height: 2.0 }, 2.0 * pi, 4 * 64),
-            (Primitive::Cone { radius: 1.0, height: 3.0 }, pi, 2 * 64),
             (
-                Primitive::Torus { major_radius: 2.0, minor_radius: 0.5 },
+                Primitive::Box {
+                    size: Vec3::new(1.0, 2.0, 3.0),
+                },
+                6.0,
+                12,
+            ),
+            (
+                Primitive::Sphere { radius: 1.0 },
+                4.0 / 3.0 * pi,
+                2 * 64 * 31,
+            ),
+            (
+                Primitive::Cylinder {
+                    radius: 1.0,
+                    height: 2.0,
+                },
+                2.0 * pi,
+                4 * 64,
+            ),
+            (
+                Primitive::Cone {
+                    radius: 1.0,
+                    height: 3.0,
+                },
+                pi,
+                2 * 64,
+            ),
+            (
+                Primitive::Torus {
+                    major_radius: 2.0,
+                    minor_radius: 0.5,
+                },
                 2.0 * pi * pi * 2.0 * 0.25,
                 2 * 96 * 48,
             ),
@@ -232,13 +259,19 @@ mod tests {
             assert_eq!(t.triangles.len(), count, "{p:?}");
             let v = volume(&t);
             // Inscribed polygons lose a little volume: within 1 %.
-            assert!(v > 0.0 && (v - exact).abs() < 0.01 * exact, "{p:?}: {v} vs {exact}");
+            assert!(
+                v > 0.0 && (v - exact).abs() < 0.01 * exact,
+                "{p:?}: {v} vs {exact}"
+            );
         }
     }
 
     #[test]
     fn flat_primitives_face_up() {
-        for p in [Primitive::Plane { size: 2.0 }, Primitive::Disk { radius: 1.0 }] {
+        for p in [
+            Primitive::Plane { size: 2.0 },
+            Primitive::Disk { radius: 1.0 },
+        ] {
             let t = tessellate(&p);
             for &[a, b, c] in &t.triangles {
                 let (a, b, c) = (

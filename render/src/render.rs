@@ -180,10 +180,11 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
             w
         }
     };
-    let camera = Camera::new(scene.camera(), width, height).map_err(|what| RenderError::Camera {
-        file: scene.file().to_string(),
-        what,
-    })?;
+    let camera =
+        Camera::new(scene.camera(), width, height).map_err(|what| RenderError::Camera {
+            file: scene.file().to_string(),
+            what,
+        })?;
 
     let mut tiles = Vec::new();
     for y0 in (window.y0..window.y1).step_by(TILE as usize) {
@@ -330,7 +331,14 @@ impl Context<'_> {
         tile
     }
 
-    fn render_pixel(&self, x: u32, y: u32, tile: &mut Tile, shares: &mut [Vec3], sums: &mut [Vec3]) {
+    fn render_pixel(
+        &self,
+        x: u32,
+        y: u32,
+        tile: &mut Tile,
+        shares: &mut [Vec3],
+        sums: &mut [Vec3],
+    ) {
         let seed = pixel_seed(x, y);
         let r = self.filter.radius();
         let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
@@ -393,9 +401,7 @@ impl Context<'_> {
     fn trace(&self, px: f32, py: f32, shares: &mut [Vec3]) -> Option<SurfaceSample> {
         let ray = self.camera.ray(px, py);
         let scene = self.scene;
-        let Some(hit) = scene.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY) else {
-            return None;
-        };
+        let hit = scene.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)?;
         let p = ray.origin + ray.direction * hit.t;
         let v = -ray.direction;
         // Face-forward toward the viewer; the shading normal is flipped to

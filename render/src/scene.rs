@@ -20,8 +20,18 @@ use obvhs::BvhBuildParams;
 use std::time::{Duration, Instant};
 
 /// Light names that would collide with the EXR's own layers.
-pub const RESERVED_LAYER_NAMES: &[&str] =
-    &["R", "G", "B", "A", "Z", "N", "id", "ultraviolet", "fog", "beauty"];
+pub const RESERVED_LAYER_NAMES: &[&str] = &[
+    "R",
+    "G",
+    "B",
+    "A",
+    "Z",
+    "N",
+    "id",
+    "ultraviolet",
+    "fog",
+    "beauty",
+];
 
 /// The BVH preset: obvhs's BVH2 with `BvhBuildParams::fast_build()`.
 ///
@@ -431,9 +441,8 @@ impl Soup {
             });
             self.object.push(object);
             self.material.push(material);
-            let smooth = normals.map(|n| {
-                [n[a], n[b], n[c]].map(|n| (normal_from_object * n).normalize_or_zero())
-            });
+            let smooth = normals
+                .map(|n| [n[a], n[b], n[c]].map(|n| (normal_from_object * n).normalize_or_zero()));
             match smooth {
                 Some(n) if n.iter().all(|v| v.is_finite() && *v != Vec3::ZERO) => {
                     self.normals.push(self.vertex_normals.len() as u32);

@@ -127,6 +127,7 @@ mod tests {
             blockers: vec![],
             include: vec!["*".into()],
             exclude: vec![],
+            ..LightDesc::default()
         };
         Light::compile(&desc, &[]).unwrap()
     }
@@ -151,7 +152,12 @@ mod tests {
             specular_color: Vec3::ONE,
             fluorescence: Vec3::ZERO,
         };
-        let c = m.shade(&light(0.0, 1.0, 1.0), &illum(Vec3::Y, Vec3::ONE, 0.0), Vec3::Y, Vec3::Y);
+        let c = m.shade(
+            &light(0.0, 1.0, 1.0),
+            &illum(Vec3::Y, Vec3::ONE, 0.0),
+            Vec3::Y,
+            Vec3::Y,
+        );
         assert_eq!(c, Vec3::ONE);
         // Lambert: at 60 degrees, half.
         let c = m.shade(
@@ -183,7 +189,10 @@ mod tests {
         let expected = m.color * (0.5 * 0.2 * 2.0 + 0.8 * 0.5 * 2.0 * cos)
             + Vec3::new(1.0, 0.0, 0.0) * (0.5 * 3.0 * 2.0)
             + Vec3::new(0.0, 0.0, 2.0) * (0.5 * 0.5 * cos);
-        assert!((c - expected).abs().max_element() < 1e-5, "{c} vs {expected}");
+        assert!(
+            (c - expected).abs().max_element() < 1e-5,
+            "{c} vs {expected}"
+        );
         // From behind: only ambient remains.
         let c = m.shade(&light(0.2, 0.5, 3.0), &l, -n, -v);
         assert!((c - m.color * (0.5 * 0.2 * 2.0)).abs().max_element() < 1e-6);

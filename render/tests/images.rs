@@ -88,7 +88,11 @@ mod lights_land_where_they_should {
 
     #[test]
     fn the_key_pool_is_centred_on_the_aim_point() {
-        for aim in [Vec3::ZERO, Vec3::new(-1.5, 0.0, 0.8), Vec3::new(2.0, 0.0, -1.0)] {
+        for aim in [
+            Vec3::ZERO,
+            Vec3::new(-1.5, 0.0, 0.8),
+            Vec3::new(2.0, 0.0, -1.0),
+        ] {
             let (doc, camera) = spot_on_floor(aim);
             let frame = render_doc(&doc, &opts(0));
             let key = layer(&frame, "key");
@@ -146,8 +150,18 @@ mod lights_land_where_they_should {
         let camera = render::Camera::new(&doc.camera, 64, 48).unwrap();
         let mut checked = 0;
         for (name, from, k, color) in [
-            ("fill1", Vec3::new(-4.5, 3.0, 4.0), 5.0 / std::f32::consts::PI, Vec3::new(1.0, 1.0, 1.1)),
-            ("fill2", Vec3::new(1.5, 1.2, 6.5), 2.5 / std::f32::consts::PI, Vec3::ONE),
+            (
+                "fill1",
+                Vec3::new(-4.5, 3.0, 4.0),
+                5.0 / std::f32::consts::PI,
+                Vec3::new(1.0, 1.0, 1.1),
+            ),
+            (
+                "fill2",
+                Vec3::new(1.5, 1.2, 6.5),
+                2.5 / std::f32::consts::PI,
+                Vec3::ONE,
+            ),
         ] {
             let fill = layer(&frame, name);
             for y in 1..47usize {
@@ -155,7 +169,10 @@ mod lights_land_where_they_should {
                     let i = y * 64 + x;
                     // Pixels on the open floor: the pixel and its four
                     // neighbours saw the floor, so it is not on a silhouette.
-                    if [i, i - 1, i + 1, i - 64, i + 64].iter().any(|&j| frame.id[j] != FLOOR) {
+                    if [i, i - 1, i + 1, i - 64, i + 64]
+                        .iter()
+                        .any(|&j| frame.id[j] != FLOOR)
+                    {
                         continue;
                     }
                     // The analytic value, K cos / d^2 times the albedo,
@@ -169,7 +186,8 @@ mod lights_land_where_they_should {
                             );
                             let t = -ray.origin.y / ray.direction.y;
                             let d = from - (ray.origin + t * ray.direction);
-                            expected += 0.7 * k * color * (d.normalize().y / d.length_squared()) / 16.0;
+                            expected +=
+                                0.7 * k * color * (d.normalize().y / d.length_squared()) / 16.0;
                         }
                     }
                     let got = fill[i];
@@ -186,7 +204,11 @@ mod lights_land_where_they_should {
         assert!(checked > 500, "only {checked} floor pixels");
         // fill2 is in front of the wall, so the wall (id 1) is lit by it.
         let fill2 = layer(&frame, "fill2");
-        assert!(frame.id.iter().zip(fill2).any(|(&id, c)| id == 1.0 && c.x > 0.0));
+        assert!(frame
+            .id
+            .iter()
+            .zip(fill2)
+            .any(|(&id, c)| id == 1.0 && c.x > 0.0));
     }
 
     #[test]
@@ -257,11 +279,18 @@ mod selection {
         let all = fig02_with(|_| {});
         let none = fig02_with(without_key);
         let excluded = fig02_with(|d| {
-            d.lights.iter_mut().find(|l| l.name == "key").unwrap().exclude = vec!["tor*".into()]
+            d.lights
+                .iter_mut()
+                .find(|l| l.name == "key")
+                .unwrap()
+                .exclude = vec!["tor*".into()]
         });
         let ignored = fig02_with(|d| {
-            d.objects.iter_mut().find(|o| o.name == "torus").unwrap().ignore_lights =
-                vec!["key".into()]
+            d.objects
+                .iter_mut()
+                .find(|o| o.name == "torus")
+                .unwrap()
+                .ignore_lights = vec!["key".into()]
         });
         let mut torus = 0;
         let mut key_on_torus = 0;
@@ -305,8 +334,18 @@ mod selection {
         for i in 0..frame.beauty.len() {
             let sum: Vec3 = frame.lights.iter().map(|l| l.pixels[i]).sum();
             let b = Vec3::from_slice(&frame.beauty[i][..3]);
-            assert!((sum - b).abs().max_element() <= 1e-5 * b.max_element().max(1.0), "{i}: {sum} vs {b}");
-            lit += usize::from(frame.lights.iter().filter(|l| l.pixels[i] != Vec3::ZERO).count() > 1);
+            assert!(
+                (sum - b).abs().max_element() <= 1e-5 * b.max_element().max(1.0),
+                "{i}: {sum} vs {b}"
+            );
+            lit += usize::from(
+                frame
+                    .lights
+                    .iter()
+                    .filter(|l| l.pixels[i] != Vec3::ZERO)
+                    .count()
+                    > 1,
+            );
         }
         assert!(lit > 1000);
         assert!(frame.ultraviolet.iter().any(|&u| u > 0.0));
@@ -343,9 +382,24 @@ mod determinism {
         assert_eq!(one.stats.threads, 1);
         assert_eq!(two.stats.threads, 2);
         assert_same(&one, &two, (0, 0), 70);
-        let crop = Window { x0: 13, y0: 7, x1: 61, y1: 40 };
-        let cropped = render(&scene, &RenderOptions { crop: Some(crop), ..opts(2) }).unwrap();
-        assert_eq!((cropped.width, cropped.height, cropped.window), (70, 50, crop));
+        let crop = Window {
+            x0: 13,
+            y0: 7,
+            x1: 61,
+            y1: 40,
+        };
+        let cropped = render(
+            &scene,
+            &RenderOptions {
+                crop: Some(crop),
+                ..opts(2)
+            },
+        )
+        .unwrap();
+        assert_eq!(
+            (cropped.width, cropped.height, cropped.window),
+            (70, 50, crop)
+        );
         assert_eq!(cropped.beauty.len(), 48 * 33);
         assert_same(&one, &cropped, (13, 7), 70);
     }
@@ -354,11 +408,33 @@ mod determinism {
     fn bad_crops_are_errors() {
         let scene = Scene::from_document(&fig02(32, 24, 1)).unwrap();
         for crop in [
-            Window { x0: 5, y0: 0, x1: 5, y1: 10 },
-            Window { x0: 0, y0: 0, x1: 33, y1: 10 },
-            Window { x0: 0, y0: 20, x1: 10, y1: 25 },
+            Window {
+                x0: 5,
+                y0: 0,
+                x1: 5,
+                y1: 10,
+            },
+            Window {
+                x0: 0,
+                y0: 0,
+                x1: 33,
+                y1: 10,
+            },
+            Window {
+                x0: 0,
+                y0: 20,
+                x1: 10,
+                y1: 25,
+            },
         ] {
-            let err = render(&scene, &RenderOptions { crop: Some(crop), ..opts(1) }).unwrap_err();
+            let err = render(
+                &scene,
+                &RenderOptions {
+                    crop: Some(crop),
+                    ..opts(1)
+                },
+            )
+            .unwrap_err();
             assert!(matches!(err, render::RenderError::Crop { .. }), "{err}");
         }
     }
@@ -373,8 +449,20 @@ mod output {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("fig02.exr");
         let scene = Scene::from_document(&fig02(40, 30, 2)).unwrap();
-        let crop = Window { x0: 5, y0: 4, x1: 37, y1: 22 };
-        let frame = render(&scene, &RenderOptions { crop: Some(crop), ..opts(0) }).unwrap();
+        let crop = Window {
+            x0: 5,
+            y0: 4,
+            x1: 37,
+            y1: 22,
+        };
+        let frame = render(
+            &scene,
+            &RenderOptions {
+                crop: Some(crop),
+                ..opts(0)
+            },
+        )
+        .unwrap();
         render::write_exr(&frame, &path).unwrap();
 
         let image = read()
@@ -386,13 +474,33 @@ mod output {
             .from_file(&path)
             .unwrap();
         let layer = &image.layer_data;
-        let mut names: Vec<String> =
-            layer.channel_data.list.iter().map(|c| c.name.to_string()).collect();
+        let mut names: Vec<String> = layer
+            .channel_data
+            .list
+            .iter()
+            .map(|c| c.name.to_string())
+            .collect();
         names.sort();
         let mut expected: Vec<String> = [
-            "A", "B", "G", "R", "N.X", "N.Y", "N.Z", "Z", "id", "ultraviolet",
-            "fill1.R", "fill1.G", "fill1.B", "fill2.R", "fill2.G", "fill2.B",
-            "key.R", "key.G", "key.B",
+            "A",
+            "B",
+            "G",
+            "R",
+            "N.X",
+            "N.Y",
+            "N.Z",
+            "Z",
+            "id",
+            "ultraviolet",
+            "fill1.R",
+            "fill1.G",
+            "fill1.B",
+            "fill2.R",
+            "fill2.G",
+            "fill2.B",
+            "key.R",
+            "key.G",
+            "key.B",
         ]
         .iter()
         .map(|s| s.to_string())
@@ -426,7 +534,11 @@ mod output {
             assert_eq!(z[i].to_bits(), frame.depth[i].to_bits());
             assert_eq!(id[i], frame.id[i]);
             let k = frame.lights[2].pixels[i].y;
-            assert!((key[i] - k).abs() <= 1e-3 * k.max(1e-2), "{} vs {k}", key[i]);
+            assert!(
+                (key[i] - k).abs() <= 1e-3 * k.max(1e-2),
+                "{} vs {k}",
+                key[i]
+            );
         }
     }
 
@@ -435,8 +547,20 @@ mod output {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("crop.png");
         let scene = Scene::from_document(&fig02(40, 30, 1)).unwrap();
-        let crop = Window { x0: 10, y0: 5, x1: 30, y1: 17 };
-        let frame = render(&scene, &RenderOptions { crop: Some(crop), ..opts(0) }).unwrap();
+        let crop = Window {
+            x0: 10,
+            y0: 5,
+            x1: 30,
+            y1: 17,
+        };
+        let frame = render(
+            &scene,
+            &RenderOptions {
+                crop: Some(crop),
+                ..opts(0)
+            },
+        )
+        .unwrap();
         render::write_png(&frame, &path).unwrap();
         let png = image::open(&path).unwrap().to_rgb8();
         assert_eq!(png.dimensions(), (20, 12));
@@ -488,7 +612,7 @@ mod errors {
         doc.path = Some("scene.rig".into());
         change(&mut doc);
         match Scene::from_document(&doc) {
-            Ok(scene) => render(&scene, &opts(1)).err().expect("an error"),
+            Ok(scene) => render(&scene, &opts(1)).expect_err("an error"),
             Err(e) => e,
         }
     }
@@ -500,9 +624,18 @@ mod errors {
                 err(|d| d.objects[2].geometry = Geometry::Mesh("missing/cyl.obj".into())),
                 &["scene.rig", "cylinder", "mesh", "missing/cyl.obj"],
             ),
-            (err(|d| d.objects[3].material = Some("steel".into())), &["scene.rig", "cube", "material", "steel"]),
-            (err(|d| d.render.width = 0), &["scene.rig", "render.width", "no pixels"]),
-            (err(|d| d.render.height = 20_000), &["render.width/height", "16384"]),
+            (
+                err(|d| d.objects[3].material = Some("steel".into())),
+                &["scene.rig", "cube", "material", "steel"],
+            ),
+            (
+                err(|d| d.render.width = 0),
+                &["scene.rig", "render.width", "no pixels"],
+            ),
+            (
+                err(|d| d.render.height = 20_000),
+                &["render.width/height", "16384"],
+            ),
             (
                 err(|d| {
                     d.render.width = 16_000;
@@ -511,9 +644,18 @@ mod errors {
                 &["pixels in all"],
             ),
             (err(|d| d.render.spp = 0), &["render.spp"]),
-            (err(|d| d.objects[4].transform.scale = Vec3::new(1.0, 0.0, 1.0)), &["torus", "singular"]),
-            (err(|d| d.lights[0].name = "Z".into()), &["name = \"Z\"", "reserved"]),
-            (err(|d| d.lights[1].name = "fill1".into()), &["fill1", "two lights"]),
+            (
+                err(|d| d.objects[4].transform.scale = Vec3::new(1.0, 0.0, 1.0)),
+                &["torus", "singular"],
+            ),
+            (
+                err(|d| d.lights[0].name = "Z".into()),
+                &["name = \"Z\"", "reserved"],
+            ),
+            (
+                err(|d| d.lights[1].name = "fill1".into()),
+                &["fill1", "two lights"],
+            ),
             (err(|d| d.camera.to = d.camera.from), &["[camera]"]),
         ];
         for (e, words) in cases {
@@ -532,7 +674,10 @@ mod shipped_example {
     fn examples_fig02_rig_is_the_fig02_scene() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/fig02.rig");
         let mut from_file = lightrig::rig::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        assert_eq!((from_file.render.width, from_file.render.height), (640, 480));
+        assert_eq!(
+            (from_file.render.width, from_file.render.height),
+            (640, 480)
+        );
         from_file.render.width = 64;
         from_file.render.height = 48;
         from_file.render.spp = 2;
@@ -549,7 +694,10 @@ mod shipped_example {
         for i in 0..a.beauty.len() {
             for c in 0..4 {
                 let (x, y) = (a.beauty[i][c], b.beauty[i][c]);
-                assert!((x - y).abs() <= 1e-4 * x.abs().max(1.0), "pixel {i}: {x} vs {y}");
+                assert!(
+                    (x - y).abs() <= 1e-4 * x.abs().max(1.0),
+                    "pixel {i}: {x} vs {y}"
+                );
             }
         }
     }

@@ -16,7 +16,11 @@ pub fn light(name: &str, from: Vec3, to: Vec3, intensity: f32, color: Vec3) -> L
         name: name.into(),
         enabled: true,
         params: LightParams {
-            placement: Placement::LookAt { from, to, up: Vec3::Y },
+            placement: Placement::LookAt {
+                from,
+                to,
+                up: Vec3::Y,
+            },
             shape: None,
             falloff: 2.0,
             falloff_distance: 1.0,
@@ -28,6 +32,7 @@ pub fn light(name: &str, from: Vec3, to: Vec3, intensity: f32, color: Vec3) -> L
         blockers: vec![],
         include: vec!["*".into()],
         exclude: vec![],
+        ..LightDesc::default()
     }
 }
 
@@ -53,8 +58,20 @@ pub fn key() -> LightDesc {
 
 pub fn fills() -> Vec<LightDesc> {
     vec![
-        light("fill1", Vec3::new(-4.5, 3.0, 4.0), Vec3::ZERO, 5.0 / PI, Vec3::new(1.0, 1.0, 1.1)),
-        light("fill2", Vec3::new(1.5, 1.2, 6.5), Vec3::ZERO, 2.5 / PI, Vec3::ONE),
+        light(
+            "fill1",
+            Vec3::new(-4.5, 3.0, 4.0),
+            Vec3::ZERO,
+            5.0 / PI,
+            Vec3::new(1.0, 1.0, 1.1),
+        ),
+        light(
+            "fill2",
+            Vec3::new(1.5, 1.2, 6.5),
+            Vec3::ZERO,
+            2.5 / PI,
+            Vec3::ONE,
+        ),
     ]
 }
 
@@ -69,7 +86,13 @@ pub fn material(name: &str, color: Vec3) -> MaterialDesc {
     }
 }
 
-pub fn object(name: &str, primitive: Primitive, translate: Vec3, rotate_deg: Vec3, scale: Vec3) -> ObjectDesc {
+pub fn object(
+    name: &str,
+    primitive: Primitive,
+    translate: Vec3,
+    rotate_deg: Vec3,
+    scale: Vec3,
+) -> ObjectDesc {
     ObjectDesc {
         name: name.into(),
         geometry: Geometry::Primitive(primitive),
@@ -89,22 +112,65 @@ pub fn fig02(width: u32, height: u32, spp: u32) -> Document {
     let mut lights = fills();
     lights.push(key());
     Document {
-        path: None,
-        render: RenderSettings { width, height, spp, ..RenderSettings::default() },
+        render: RenderSettings {
+            width,
+            height,
+            spp,
+            ..RenderSettings::default()
+        },
         camera: CameraDesc {
             from: Vec3::new(0.0, 1.7, 6.0),
             to: Vec3::new(0.0, 1.0, -0.3),
             up: Vec3::Y,
-            projection: CameraProjection::Perspective { fov_y: 40f32.to_radians() },
+            projection: CameraProjection::Perspective {
+                fov_y: 40f32.to_radians(),
+            },
         },
         lights,
-        blockers: vec![],
         objects: vec![
-            object("floor", Primitive::Plane { size: 1.0 }, Vec3::new(0.0, 0.0, 1.0), Vec3::ZERO, Vec3::new(12.0, 1.0, 6.0)),
-            object("wall", Primitive::Plane { size: 1.0 }, Vec3::new(0.0, 2.5, -2.0), Vec3::new(90.0, 0.0, 0.0), Vec3::new(12.0, 1.0, 5.0)),
-            object("cylinder", Primitive::Cylinder { radius: 0.5, height: 1.5 }, Vec3::new(-1.3, 0.0, -0.5), Vec3::ZERO, Vec3::ONE),
-            object("cube", Primitive::Box { size: Vec3::splat(0.9) }, Vec3::new(1.1, 0.45, 0.1), Vec3::new(0.0, 30.0, 0.0), Vec3::ONE),
-            object("torus", Primitive::Torus { major_radius: 0.6, minor_radius: 0.18 }, Vec3::new(0.0, 2.1, -0.4), Vec3::new(70.0, 0.0, -20.0), Vec3::ONE),
+            object(
+                "floor",
+                Primitive::Plane { size: 1.0 },
+                Vec3::new(0.0, 0.0, 1.0),
+                Vec3::ZERO,
+                Vec3::new(12.0, 1.0, 6.0),
+            ),
+            object(
+                "wall",
+                Primitive::Plane { size: 1.0 },
+                Vec3::new(0.0, 2.5, -2.0),
+                Vec3::new(90.0, 0.0, 0.0),
+                Vec3::new(12.0, 1.0, 5.0),
+            ),
+            object(
+                "cylinder",
+                Primitive::Cylinder {
+                    radius: 0.5,
+                    height: 1.5,
+                },
+                Vec3::new(-1.3, 0.0, -0.5),
+                Vec3::ZERO,
+                Vec3::ONE,
+            ),
+            object(
+                "cube",
+                Primitive::Box {
+                    size: Vec3::splat(0.9),
+                },
+                Vec3::new(1.1, 0.45, 0.1),
+                Vec3::new(0.0, 30.0, 0.0),
+                Vec3::ONE,
+            ),
+            object(
+                "torus",
+                Primitive::Torus {
+                    major_radius: 0.6,
+                    minor_radius: 0.18,
+                },
+                Vec3::new(0.0, 2.1, -0.4),
+                Vec3::new(70.0, 0.0, -20.0),
+                Vec3::ONE,
+            ),
         ],
         materials: vec![
             material("floor", Vec3::splat(0.7)),
@@ -113,5 +179,6 @@ pub fn fig02(width: u32, height: u32, spp: u32) -> Document {
             material("cube", Vec3::new(0.15, 0.3, 0.7)),
             material("torus", Vec3::new(0.75, 0.6, 0.15)),
         ],
+        ..Document::default()
     }
 }

@@ -25,12 +25,14 @@ pub const ATTR_SHEAR: &str = "shadowmap.shear";
 /// The name of the depth channel.
 pub const CHANNEL: &str = "Z";
 
-/// A temporary file name next to `path`.
+/// A temporary file name next to `path`, unique to this process and call.
 fn temporary_path(path: &Path) -> PathBuf {
+    static CALLS: AtomicU64 = AtomicU64::new(0);
+    let call = CALLS.fetch_add(1, Ordering::Relaxed);
     let name = path
         .file_name()
         .map_or_else(|| "depthmap".into(), |n| n.to_string_lossy().into_owned());
-    path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
+    path.with_file_name(format!(".{name}.{}-{call}.tmp", std::process::id()))
 }
 
 fn camera_error(attribute: &'static str, problem: impl Into<String>) -> ErrorKind {

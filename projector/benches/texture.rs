@@ -2,8 +2,9 @@
 //! image, sharp and heavily blurred (the mip pyramid makes the cost the
 //! same at any blur), and projected noise. Each measured iteration is one
 //! call at one of 4096 world points from a fixed-seed xorshift generator,
-//! spread over the light's window and beyond; criterion's time is
-//! nanoseconds per call.
+//! spread over the light's window and beyond, in random order (the worst
+//! case for the cache: the 512² RGBA pyramid is 5.6 MB); criterion's time
+//! is nanoseconds per call.
 //!
 //! `cargo bench -p projector -- --warm-up-time 1 --measurement-time 2`
 
@@ -112,6 +113,22 @@ fn textures(c: &mut Criterion) {
             slide.filter(p, &light)
         });
     }
+    // The same sharp cookie over points in raster order (a 64 × 64 grid
+    // scanned row by row at one depth), as a renderer's tiles visit them:
+    // neighbouring lookups share cache lines.
+    let raster: Vec<Vec3> = (0..N)
+        .map(|i| {
+            let st = Vec2::new((i % 64) as f32 + 0.5, (i / 64) as f32 + 0.5) / 64.0;
+            light.unproject(st, 5.0)
+        })
+        .collect();
+    let cookie = Cookie::new(img.clone(), Channel::A)
+        .unwrap()
+        .with_wrap(Wrap::Black);
+    per_call(c, "cookie/sharp_raster_order", &raster, |p| {
+        cookie.factor(p, &light)
+    });
+
     for (name, mode) in [
         ("intensity", NoiseMode::Intensity),
         ("color", NoiseMode::Color),

@@ -47,7 +47,7 @@ impl std::error::Error for FrameError {}
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Projected {
     /// Texture coordinates over the window: (0, 0) at the light's lower
-    /// right, (1, 1) at its upper left; s runs toward the frame's right
+    /// left (+x, −y), (1, 1) at its upper right; s runs toward the frame's right
     /// (−x), t toward its top (+y). In [0, 1] inside the window, outside it
     /// beyond. Image row 0 is at t = 1.
     pub st: Vec2,

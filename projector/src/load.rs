@@ -377,7 +377,7 @@ fn decode_exr(bytes: &[u8], color_space: ColorSpace) -> Result<Raw, TextureError
 /// `a.png` are one entry; the same file read as linear and as sRGB are
 /// two. Failed loads are not remembered (a fixed file loads on the next
 /// call). The cache is `Sync`: lights built on several threads may share
-/// it.
+/// it (files are decoded one at a time, under its lock).
 #[derive(Debug, Default)]
 pub struct ImageCache {
     entries: Mutex<HashMap<(PathBuf, ColorSpace), Arc<MipImage>>>,

@@ -466,7 +466,7 @@ impl MipImage {
         }
         let (u, v) = match wrap {
             Wrap::Clamp => (uv.x.clamp(0.0, 1.0), uv.y.clamp(0.0, 1.0)),
-            Wrap::Repeat => (uv.x - uv.x.floor(), uv.y - uv.y.floor()),
+            Wrap::Repeat => (fract(uv.x), fract(uv.y)),
             Wrap::Black => {
                 // No texel of any level reaches farther than one image
                 // width beyond the edge.
@@ -506,8 +506,8 @@ impl MipImage {
     }
 
     /// Bilinear lookup in one level; `u`, `v` already wrapped (in [0, 1]
-    /// for clamp and repeat).
-    #[inline]
+    /// for clamp and repeat, (−1, 2) for black).
+    #[inline(always)]
     fn bilinear<const K: usize>(
         &self,
         level: usize,
@@ -520,9 +520,8 @@ impl MipImage {
         let (w, h) = (l.width as i64, l.height as i64);
         let x = u * l.width as f32 - 0.5;
         let y = (1.0 - v) * l.height as f32 - 0.5;
-        let (xf, yf) = (x.floor(), y.floor());
-        let (fx, fy) = (x - xf, y - yf);
-        let (x0, y0) = (xf as i64, yf as i64);
+        let (x0, y0) = (floor(x), floor(y));
+        let (fx, fy) = (x - x0 as f32, y - y0 as f32);
         let (x1, y1) = (x0 + 1, y0 + 1);
         let c = self.channels.len();
         let at = |xi: i64, yi: i64| -> [f32; K] {
@@ -585,6 +584,30 @@ impl MipImage {
             let bottom = t01[i] + (t11[i] - t01[i]) * fx;
             top + (bottom - top) * fy
         })
+    }
+}
+
+/// `x.floor()` as an integer, for the bounded coordinates of a lookup
+/// (|x| < 2<sup>31</sup>): `f32::floor` is a library call on baseline
+/// x86-64.
+#[inline(always)]
+fn floor(x: f32) -> i64 {
+    let i = x as i64;
+    if (i as f32) > x {
+        i - 1
+    } else {
+        i
+    }
+}
+
+/// `x − floor(x)`, in [0, 1] (1 only by rounding, for tiny negative `x`);
+/// 0 for |x| >= 2<sup>23</sup>, where every `f32` is an integer.
+#[inline(always)]
+fn fract(x: f32) -> f32 {
+    if x.abs() < 8_388_608.0 {
+        x - floor(x) as f32
+    } else {
+        0.0
     }
 }
 
@@ -708,6 +731,18 @@ fn downsample(src: &Level, c: usize) -> Level {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    // Textures are shared between the renderer's threads: a type that
+    // stopped being Send + Sync would fail to compile here.
+    const _: () = {
+        const fn shared<T: Send + Sync>() {}
+        shared::<MipImage>();
+        shared::<crate::Cookie>();
+        shared::<crate::Slide>();
+        shared::<crate::Noise>();
+        shared::<crate::ImageCache>();
+        shared::<crate::TextureError>();
+    };
 
     #[test]
     fn box_taps_cover_each_input_with_equal_total_weight() {

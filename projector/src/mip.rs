@@ -138,17 +138,17 @@ struct Level {
 ///
 /// # Why mipmaps and not summed-area tables
 /// Both give a lookup whose cost does not grow with the blur width.
-/// Trilinear mipmapping (two bilinear lookups in the two levels that
-/// bracket the width, blended) costs 8 texel reads per channel, keeps
-/// `f32` storage at 4/3 of the image, and its width-0 lookup is plain
-/// bilinear. A summed-area table gives an exact box blur, but its sums
-/// grow to width × height × max: in `f32` a 512² table already loses
-/// about 2<sup>18−24</sup> of the total per difference, which is
-/// catastrophic for narrow boxes, so it needs `f64` (twice the memory of
-/// the image, 6 times that of a float mip pyramid for an RGBA image) and
-/// four reads per corner plus a separate bilinear path for small widths.
-/// The blur of an unfocused projection need not be an exact box, so the
-/// pyramid wins.
+/// Trilinear mipmapping (bilinear lookups in the two levels that bracket
+/// the width, blended) reads 8 texels per channel, stores `f32` at 4/3 of
+/// the image (5.3 bytes a sample), and its width-0 lookup is plain
+/// bilinear. A summed-area table gives an exact box blur with 4 reads
+/// (16 with bilinear corners), but its entries grow to width × height ×
+/// max: for a 512² image of values up to 1 they reach 2<sup>18</sup>, where
+/// an `f32` is only good to 2<sup>−6</sup>, and a narrow box divides that
+/// error by its small area — several 8-bit levels for a one-texel box. It
+/// needs `f64` (8 bytes a sample, and more for larger images), plus a
+/// separate bilinear path for small widths. The blur of an unfocused
+/// projection need not be an exact box, so the pyramid wins.
 ///
 /// # Invariants
 /// Width and height are > 0; there is at least one channel, names are

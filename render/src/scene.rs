@@ -35,15 +35,29 @@ pub const RESERVED_LAYER_NAMES: &[&str] = &[
 
 /// The BVH preset: obvhs's BVH2 with `BvhBuildParams::fast_build()`.
 ///
-/// Chosen by measurement (`cargo bench -p render --bench render`, the
-/// Fig. 2 scene of primitives, about 14k triangles, and the peers' 20k
-/// triangle `scene.obj`, 2 cores): BVH2 traversal beat CWBVH at every
-/// preset (as `../shared/NOTES.md` found too), and among the BVH2 presets
-/// the slower builds bought no measurable speed on camera rays (within
-/// run-to-run noise of 3 %) while `medium_build` and `slow_build` cost
-/// 1.5x and 4x the build time of `fast_build`; `fastest_build` (one
-/// primitive per leaf, no reinsertion) traced about 10 % slower. The figures
-/// are in the benchmark's doc comment.
+/// Chosen by measurement: `cargo run --release -p render --example
+/// bvh_presets` builds BVH2 and CWBVH at every preset and traces 640 x 480
+/// closest-hit camera rays on one thread (fastest of 7 interleaved rounds;
+/// 2-core Xeon, December 2026, the quietest of several runs):
+///
+/// | preset | Fig. 2 primitives (9.5k tris): build, BVH2 / CWBVH rays/s | peers' `scene.obj` (20k): build, BVH2 / CWBVH rays/s |
+/// |---|---|---|
+/// | fastest   | 1.1 ms, 10.1 / 11.0 M | 2.5 ms, 5.5 / 5.0 M |
+/// | very_fast | 1.0 ms, 13.3 / 12.7 M | 2.2 ms, 6.2 / 5.4 M |
+/// | **fast**  | 1.6 ms, 13.5 / 12.7 M | 3.1 ms, 6.4 / 5.5 M |
+/// | medium    | 2.4 ms, 13.7 / 12.7 M | 5.3 ms, 6.3 / 5.6 M |
+/// | slow      | 6.6 ms, 13.6 / 12.7 M | 13.0 ms, 6.4 / 5.5 M |
+/// | very_slow | 17.3 ms, 13.7 / 13.0 M | 30.8 ms, 6.9 / 5.6 M |
+///
+/// BVH2 traced faster than CWBVH from `fast` up (as `../shared/NOTES.md`
+/// found too). From `very_fast` to `slow` the trace speed is flat within
+/// 2 %, so a cheap build on that plateau wins: `fast` rather than
+/// `very_fast` because its wider PLOC search was ahead (by 2-3 %) on the
+/// finer peers' mesh, for under a millisecond more build time.
+/// `very_slow` traced 8 % faster on the peers' mesh but builds 10 times
+/// longer, which a 1.5M-triangle scene would feel for seconds. Timings on
+/// this shared machine vary by tens of percent between runs; the ordering
+/// above held in the quiet runs.
 pub const BVH_PRESET: BvhBuildParams = BvhBuildParams::fast_build();
 
 /// One `[[object]]` as the renderer sees it.

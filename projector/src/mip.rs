@@ -522,62 +522,46 @@ impl MipImage {
         let y = (1.0 - v) * l.height as f32 - 0.5;
         let (x0, y0) = (floor(x), floor(y));
         let (fx, fy) = (x - x0 as f32, y - y0 as f32);
-        let (x1, y1) = (x0 + 1, y0 + 1);
-        let c = self.channels.len();
-        let at = |xi: i64, yi: i64| -> [f32; K] {
-            let base = (yi as usize * l.width + xi as usize) * c;
-            ch.map(|k| l.data[base + k])
-        };
-        let [t00, t10, t01, t11] = match wrap {
-            Wrap::Clamp => {
-                let cx = |i: i64| i.clamp(0, w - 1);
-                let cy = |i: i64| i.clamp(0, h - 1);
-                [
-                    at(cx(x0), cy(y0)),
-                    at(cx(x1), cy(y0)),
-                    at(cx(x0), cy(y1)),
-                    at(cx(x1), cy(y1)),
-                ]
-            }
+        // The two columns and rows to read, in range, and (for black)
+        // whether each is inside the image.
+        let (xa, xb, ya, yb, inside) = match wrap {
+            Wrap::Clamp => (
+                x0.clamp(0, w - 1),
+                (x0 + 1).clamp(0, w - 1),
+                y0.clamp(0, h - 1),
+                (y0 + 1).clamp(0, h - 1),
+                [true; 4],
+            ),
             Wrap::Repeat => {
-                // u, v in [0, 1]: indices are at most one period out.
-                let rx = |i: i64| {
-                    if i < 0 {
-                        i + w
-                    } else if i >= w {
-                        i - w
-                    } else {
-                        i
-                    }
-                };
-                let ry = |i: i64| {
-                    if i < 0 {
-                        i + h
-                    } else if i >= h {
-                        i - h
-                    } else {
-                        i
-                    }
-                };
+                // u, v in [0, 1]: x0, y0 >= −1 and x0 + 1 <= w, y0 + 1 <= h.
+                let xa = if x0 < 0 { x0 + w } else { x0 };
+                let xb = if x0 + 1 >= w { x0 + 1 - w } else { x0 + 1 };
+                let ya = if y0 < 0 { y0 + h } else { y0 };
+                let yb = if y0 + 1 >= h { y0 + 1 - h } else { y0 + 1 };
+                (xa, xb, ya, yb, [true; 4])
+            }
+            Wrap::Black => (
+                x0.clamp(0, w - 1),
+                (x0 + 1).clamp(0, w - 1),
+                y0.clamp(0, h - 1),
+                (y0 + 1).clamp(0, h - 1),
                 [
-                    at(rx(x0), ry(y0)),
-                    at(rx(x1), ry(y0)),
-                    at(rx(x0), ry(y1)),
-                    at(rx(x1), ry(y1)),
-                ]
-            }
-            Wrap::Black => {
-                let inside = |xi: i64, yi: i64| (0..w).contains(&xi) && (0..h).contains(&yi);
-                let get = |xi: i64, yi: i64| {
-                    if inside(xi, yi) {
-                        at(xi, yi)
-                    } else {
-                        [0.0; K]
-                    }
-                };
-                [get(x0, y0), get(x1, y0), get(x0, y1), get(x1, y1)]
-            }
+                    (0..w).contains(&x0),
+                    (0..w).contains(&(x0 + 1)),
+                    (0..h).contains(&y0),
+                    (0..h).contains(&(y0 + 1)),
+                ],
+            ),
         };
+        let c = self.channels.len();
+        let (ra, rb) = (ya as usize * l.width, yb as usize * l.width);
+        let at = |row: usize, col: i64, keep: bool| -> [f32; K] {
+            let base = (row + col as usize) * c;
+            ch.map(|k| if keep { l.data[base + k] } else { 0.0 })
+        };
+        let [ia, ib, ja, jb] = inside;
+        let (t00, t10) = (at(ra, xa, ia && ja), at(ra, xb, ib && ja));
+        let (t01, t11) = (at(rb, xa, ia && jb), at(rb, xb, ib && jb));
         // Lerps in the form a + (b − a)·f, exact when a = b.
         std::array::from_fn(|i| {
             let top = t00[i] + (t10[i] - t00[i]) * fx;

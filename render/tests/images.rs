@@ -256,6 +256,130 @@ mod lights_land_where_they_should {
             }
             assert_eq!(p[3], 1.0);
         }
+        // The data AOVs: the camera is 0.5 above the plane, looking down.
+        for i in 0..16 {
+            assert!((frame.depth[i] - 0.5).abs() < 1e-6);
+            assert!((frame.normal[i] - Vec3::Y).length() < 1e-6);
+            assert_eq!(frame.id[i], 0.0);
+        }
+    }
+}
+
+mod aovs {
+    use super::*;
+    use std::io::Write;
+
+    #[test]
+    fn misses_have_background_no_alpha_infinite_depth_and_id_minus_one() {
+        let mut doc = fig02(32, 24, 4);
+        doc.render.background = Vec3::new(0.1, 0.2, 0.3);
+        // Look up past the top of the wall (y = 5) into nothing.
+        doc.camera.to = Vec3::new(0.0, 6.0, -2.0);
+        let frame = render_doc(&doc, &opts(0));
+        let mut misses = 0;
+        for i in 0..frame.beauty.len() {
+            let sum: Vec3 = frame.lights.iter().map(|l| l.pixels[i]).sum();
+            let b = Vec3::from_slice(&frame.beauty[i][..3]);
+            let alpha = frame.beauty[i][3];
+            let expected = sum + (1.0 - alpha) * doc.render.background;
+            assert!((b - expected).abs().max_element() < 1e-5, "{i}");
+            if alpha == 0.0 {
+                misses += 1;
+                assert_eq!(b, doc.render.background);
+                assert_eq!(frame.depth[i], f32::INFINITY);
+                assert_eq!(frame.id[i], -1.0);
+                assert_eq!(frame.normal[i], Vec3::ZERO);
+                assert_eq!(frame.ultraviolet[i], 0.0);
+            }
+        }
+        assert!(misses > 100 && misses < frame.beauty.len(), "{misses}");
+    }
+
+    #[test]
+    fn perspective_depth_is_the_distance_from_the_eye() {
+        let frame = render_doc(&fig02(32, 24, 1), &opts(0));
+        let doc = fig02(32, 24, 1);
+        let camera = render::Camera::new(&doc.camera, 32, 24).unwrap();
+        // The bottom row sees the floor (y = 0): the depth along the ray
+        // through the sample lands on it (within the pixel's spread).
+        for x in 0..32u32 {
+            let i = (23 * 32 + x) as usize;
+            assert_eq!(frame.id[i], FLOOR);
+            let ray = camera.ray(x as f32 + 0.5, 23.5);
+            let t = -ray.origin.y / ray.direction.y;
+            assert!(
+                (frame.depth[i] - t).abs() < 0.05 * t,
+                "{} vs {t}",
+                frame.depth[i]
+            );
+            assert!((frame.normal[i] - Vec3::Y).length() < 1e-5);
+        }
+    }
+
+    #[test]
+    fn mesh_vertex_normals_are_interpolated_and_transformed_as_normals() {
+        let dir = tempfile::tempdir().unwrap();
+        let obj = dir.path().join("quad.obj");
+        // A quad in the z = 0 plane facing +Z whose vertex normals all lean
+        // toward +X.
+        let mut f = std::fs::File::create(&obj).unwrap();
+        writeln!(
+            f,
+            "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 1 0 1\nf 1//1 2//1 3//1 4//1"
+        )
+        .unwrap();
+        drop(f);
+        let mut quad = fig02::object(
+            "quad",
+            Primitive::Plane { size: 1.0 },
+            Vec3::ZERO,
+            Vec3::ZERO,
+            Vec3::new(2.0, 1.0, 1.0),
+        );
+        quad.geometry = Geometry::Mesh(obj);
+        quad.material = None;
+        let doc = Document {
+            render: RenderSettings {
+                width: 8,
+                height: 8,
+                spp: 1,
+                ..RenderSettings::default()
+            },
+            camera: CameraDesc {
+                from: Vec3::new(0.0, 0.0, 3.0),
+                to: Vec3::ZERO,
+                up: Vec3::Y,
+                projection: CameraProjection::Orthographic { height: 1.0 },
+            },
+            lights: vec![fig02::light(
+                "l",
+                Vec3::new(0.0, 0.0, 5.0),
+                Vec3::ZERO,
+                1.0,
+                Vec3::ONE,
+            )],
+            objects: vec![quad],
+            ..Document::default()
+        };
+        let frame = render_doc(&doc, &opts(1));
+        // Normals transform by the inverse transpose: scale x by 2 halves
+        // the normal's x.
+        let expected = Vec3::new(0.5, 0.0, 1.0).normalize();
+        for i in 0..64 {
+            assert!(
+                (frame.normal[i] - expected).length() < 1e-5,
+                "{}",
+                frame.normal[i]
+            );
+        }
+        // And the shading uses it: the light is straight ahead, so the
+        // diffuse term is the cosine to the bent normal (the point light's
+        // falloff is 2, at distance 5, the default material 0.8). Flat
+        // shading would give the cosine 1 instead.
+        let l = layer(&frame, "l")[27];
+        let cos = expected.z;
+        // (Within 1.5 %: the sample is jittered inside its pixel.)
+        assert!((l.x - 0.8 * cos / 25.0).abs() < 0.015 * l.x, "{l}");
     }
 }
 

@@ -113,6 +113,17 @@ fn textures(c: &mut Criterion) {
             slide.filter(p, &light)
         });
     }
+    // Cost against blur width: from 2 texels to the whole image, every
+    // lookup is two bilinear reads, whatever the width.
+    for width in [0.004, 0.03, 0.25, 1.0] {
+        let cookie = Cookie::new(img.clone(), Channel::A)
+            .unwrap()
+            .with_blur(Blur::constant(width).unwrap());
+        per_call(c, &format!("cookie/width_{width}"), &points, |p| {
+            cookie.factor(p, &light)
+        });
+    }
+
     // The same sharp cookie over points in raster order (a 64 × 64 grid
     // scanned row by row at one depth), as a renderer's tiles visit them:
     // neighbouring lookups share cache lines.

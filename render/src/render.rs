@@ -406,8 +406,7 @@ impl Context<'_> {
         let v = -ray.direction;
         // Face-forward toward the viewer; the shading normal is flipped to
         // the geometric normal's side.
-        let ng = scene.geometric_normal(hit.triangle);
-        let mut n = scene.shading_normal(&hit, ray.origin, ray.direction);
+        let (ng, mut n) = scene.normals(&hit, ray.origin, ray.direction);
         if ng.dot(v) < 0.0 {
             n = -n;
         }

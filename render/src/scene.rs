@@ -329,26 +329,23 @@ impl Scene {
         Vec3::from(self.triangles[triangle as usize].compute_normal())
     }
 
-    /// The shading normal at a hit: interpolated vertex normals where the
-    /// mesh provides them, else the geometric normal. Not face-forwarded.
+    /// The unit geometric normal and the unit shading normal at a hit of
+    /// the ray `origin + t * direction`: the shading normal interpolates
+    /// the mesh's vertex normals where it has them and is the geometric
+    /// normal otherwise. Neither is face-forwarded.
     #[inline]
     #[must_use]
-    pub fn shading_normal(&self, hit: &Hit, origin: Vec3, direction: Vec3) -> Vec3 {
+    pub fn normals(&self, hit: &Hit, origin: Vec3, direction: Vec3) -> (Vec3, Vec3) {
         let ng = self.geometric_normal(hit.triangle);
         let k = self.tri_normals[hit.triangle as usize];
         if k == u32::MAX {
-            return ng;
+            return (ng, ng);
         }
         let tri = &self.triangles[hit.triangle as usize];
-        let ray = Ray::new_inf(origin.into(), direction.into());
-        let (u, v) = barycentric(tri, &ray);
+        let (u, v) = barycentric(tri, origin.into(), direction.into());
         let [n0, n1, n2] = self.vertex_normals[k as usize];
         let n = (n0 * (1.0 - u - v) + n1 * u + n2 * v).normalize_or_zero();
-        if n == Vec3::ZERO {
-            ng
-        } else {
-            n
-        }
+        (ng, if n == Vec3::ZERO { ng } else { n })
     }
 
     /// Index into [`Scene::objects`] of the object a triangle belongs to.
@@ -409,12 +406,13 @@ fn is_lit(light: &LightDesc, object: &lightrig::ObjectDesc) -> bool {
     lightrig::select::is_lit(light, object)
 }
 
-/// Barycentric (u, v) of the ray's hit on `tri` (weights of v1 and v2).
-fn barycentric(tri: &RtTriangle, ray: &Ray) -> (f32, f32) {
+/// Barycentric (u, v) of the hit of `origin + t * direction` on `tri`
+/// (the weights of v1 and v2).
+fn barycentric(tri: &RtTriangle, origin: Vec3A, direction: Vec3A) -> (f32, f32) {
     // Same algebra as RtTriangle::intersect (e1 = v0 - v1, e2 = v2 - v0).
-    let c = tri.v0 - ray.origin;
-    let r = ray.direction.cross(c);
-    let inv_det = 1.0 / tri.ng.dot(ray.direction);
+    let c = tri.v0 - origin;
+    let r = direction.cross(c);
+    let inv_det = 1.0 / tri.ng.dot(direction);
     (r.dot(tri.e2) * inv_det, r.dot(tri.e1) * inv_det)
 }
 

@@ -48,7 +48,8 @@ impl Window {
 /// How to run a render (what the scene file does not say).
 #[derive(Clone, Debug, Default)]
 pub struct RenderOptions {
-    /// Worker threads; 0 means one per core (rayon's default).
+    /// Worker threads; 0 means rayon's global pool (one thread per core,
+    /// or `RAYON_NUM_THREADS`).
     pub threads: usize,
     /// Render only this window of the full image (`--crop`); `None`, the
     /// whole image.
@@ -198,14 +199,23 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
         }
     }
 
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(options.threads)
-        .build()
-        .map_err(|e| RenderError::Threads {
-            threads: options.threads,
-            message: e.to_string(),
-        })?;
-    let threads = pool.current_num_threads();
+    // A pool of its own for an explicit thread count; rayon's global pool
+    // (one thread per core, already running) for 0.
+    let pool = match options.threads {
+        0 => None,
+        n => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| RenderError::Threads {
+                    threads: n,
+                    message: e.to_string(),
+                })?,
+        ),
+    };
+    let threads = pool
+        .as_ref()
+        .map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
     let bar = if options.progress {
         let bar = indicatif::ProgressBar::new(tiles.len() as u64);
         bar.set_style(
@@ -229,7 +239,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
     };
 
     let start = Instant::now();
-    let rendered: Vec<Tile> = pool.install(|| {
+    let work = || -> Vec<Tile> {
         tiles
             .par_iter()
             .map(|t| {
@@ -238,7 +248,11 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
                 tile
             })
             .collect()
-    });
+    };
+    let rendered = match &pool {
+        Some(pool) => pool.install(work),
+        None => work(),
+    };
     let time = start.elapsed();
     bar.finish_and_clear();
 

@@ -77,8 +77,9 @@ pub enum RenderError {
         #[source]
         source: lightrig::LightError,
     },
-    /// Two lights share a name, or a light is named like a reserved EXR
-    /// layer (`R`, `G`, `B`, `A`, `Z`, `N`, `id`, `ultraviolet`, `fog`).
+    /// Two lights share a name, or a light's name is empty, contains `.`,
+    /// or is a reserved EXR layer (`R`, `G`, `B`, `A`, `Z`, `N`, `id`,
+    /// `ultraviolet`, `fog`, `beauty`).
     #[error("{file}: [[light]] name = \"{name}\": {what}")]
     LightName {
         /// The `.rig` file.

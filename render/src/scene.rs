@@ -230,6 +230,8 @@ impl Scene {
                 Some("the name of a reserved EXR layer (R G B A Z N id ultraviolet fog beauty)")
             } else if l.name.is_empty() {
                 Some("a light needs a name (it names its EXR layer)")
+            } else if l.name.contains('.') {
+                Some("a light's name cannot contain `.` (it separates EXR layer and channel)")
             } else if light_descs[..i].iter().any(|o| o.name == l.name) {
                 Some("two lights have this name")
             } else {

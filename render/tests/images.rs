@@ -780,6 +780,7 @@ mod errors {
                 err(|d| d.lights[1].name = "fill1".into()),
                 &["fill1", "two lights"],
             ),
+            (err(|d| d.lights[1].name = "a.b".into()), &["a.b", "`.`"]),
             (err(|d| d.camera.to = d.camera.from), &["[camera]"]),
         ];
         for (e, words) in cases {

@@ -2,6 +2,7 @@
 //! `.rig` file format. Work in progress.
 #![deny(missing_docs)]
 
+pub mod anim;
 pub mod light;
 pub mod params;
 pub mod resources;

@@ -9,6 +9,7 @@
 use glam::{Mat4, Vec2, Vec3};
 use std::path::PathBuf;
 
+pub use crate::anim::FrameRange;
 pub use falloff::EdgeCurve;
 pub use projector::{Channel, ColorSpace, NoiseMode, Projection, Wrap};
 
@@ -430,6 +431,10 @@ pub struct RenderSettings {
     pub filter: PixelFilter,
     /// Background color (linear RGB). Default black.
     pub background: Vec3,
+    /// The frames of the shot (`frames = "1-48"`): what a renderer renders
+    /// when it is not told which frames, and whose first frame the reader
+    /// reads by default. Default `None`: the one frame 1.
+    pub frames: Option<FrameRange>,
 }
 
 impl Default for RenderSettings {
@@ -440,6 +445,7 @@ impl Default for RenderSettings {
             spp: 4,
             filter: PixelFilter::Box,
             background: Vec3::ZERO,
+            frames: None,
         }
     }
 }

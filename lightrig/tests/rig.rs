@@ -420,6 +420,7 @@ mod keys {
                 spp: 16,
                 filter: PixelFilter::Gaussian { radius: 2.0 },
                 background: Vec3::new(0.1, 0.2, 0.3),
+                frames: None,
             }
         );
         assert_eq!(

@@ -150,6 +150,29 @@ impl Error {
         }
     }
 
+    /// An error about no place in the text (a bad argument, such as a frame
+    /// that is not finite).
+    pub(crate) fn without_span(
+        kind: ErrorKind,
+        file: Option<PathBuf>,
+        key: impl Into<String>,
+        message: impl Into<String>,
+    ) -> Self {
+        Self {
+            inner: Box::new(Inner {
+                kind,
+                file,
+                source_text: Arc::from(""),
+                span: None,
+                line_column: None,
+                key: key.into(),
+                message: message.into(),
+                help: None,
+            }),
+            io: None,
+        }
+    }
+
     /// Adds (or replaces) the help line.
     #[must_use]
     pub(crate) fn with_help(mut self, help: impl Into<String>) -> Self {
@@ -194,7 +217,8 @@ impl Error {
 
     /// The byte range in [`Error::source_text`] the error points at (on
     /// character boundaries). `None` when the whole file is at fault (it
-    /// could not be read).
+    /// could not be read) or the error is about an argument rather than the
+    /// text (a frame that is not finite).
     #[must_use]
     pub fn span(&self) -> Option<Range<usize>> {
         self.inner.span.clone()

@@ -72,78 +72,194 @@ mod tables;
 pub use error::{Error, ErrorKind};
 pub use tables::light::RESERVED_NAMES;
 
-use crate::params::Document;
+use crate::anim::FrameRange;
+use crate::params::{Document, RenderSettings};
 use load::{read_text, Loader};
-use reader::TableReader;
-use std::path::Path;
+use reader::{TableReader, Time};
+use std::fmt;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+/// The frame read when none is given and `[render]` has no `frames`.
+pub const DEFAULT_FRAME: f32 = 1.0;
+
 /// Reads the `.rig` file at `path`, with everything it includes, and
-/// returns the validated document. [`Document::path`] is `path`.
+/// returns the validated document at its default frame: the first frame
+/// of `[render] frames`, or frame 1 ([`DEFAULT_FRAME`]) without it.
+/// [`Document::path`] is `path`.
 ///
 /// # Errors
 /// Any problem with the file or one it includes: see [`ErrorKind`].
 pub fn load(path: &Path) -> Result<Document, Error> {
-    let text = read_text(path).map_err(|e| Error::io(path, e))?;
-    read(Some(path), text)
+    Sequence::load(path)?.document_default()
 }
 
-/// Parses `.rig` text. `path` is where it is said to come from: errors name
-/// it, and `include` and `mesh` paths resolve against its folder (against
-/// the current directory when `path` is `None`).
+/// Reads the `.rig` file at `path` as [`load`] does, with every keyed
+/// value evaluated at `frame` (any finite frame; it need not be in
+/// `[render] frames`). Each frame is read independently of every other.
+///
+/// # Errors
+/// As [`load`]; also a keyed value out of its range at `frame` (the error
+/// names the key and the frame), and a `frame` that is not finite.
+pub fn load_frame(path: &Path, frame: f32) -> Result<Document, Error> {
+    Sequence::load(path)?.document(frame)
+}
+
+/// Parses `.rig` text at its default frame (as [`load`]). `path` is where
+/// it is said to come from: errors name it, and `include` and `mesh` paths
+/// resolve against its folder (against the current directory when `path`
+/// is `None`).
 ///
 /// # Errors
 /// As [`load`].
 pub fn parse_str(text: &str, path: Option<&Path>) -> Result<Document, Error> {
-    read(path, Arc::from(text))
+    Sequence::parse_str(text, path)?.document_default()
 }
 
-fn read(path: Option<&Path>, text: Arc<str>) -> Result<Document, Error> {
-    let mut loader = Loader::new();
-    loader.load_root(path, text)?;
-    build(&loader, path)
+/// Parses `.rig` text (as [`parse_str`]) at `frame` (as [`load_frame`]).
+///
+/// # Errors
+/// As [`load_frame`].
+pub fn parse_str_frame(text: &str, path: Option<&Path>, frame: f32) -> Result<Document, Error> {
+    Sequence::parse_str(text, path)?.document(frame)
 }
 
-/// Reads the merged tables into a document: referenced tables first
-/// (materials before objects; blockers, shadows and textures before
+/// A `.rig` file read and merged once, from which the document of any
+/// frame is built: what a renderer of a frame range uses instead of
+/// calling [`load_frame`] per frame (same result, one parse). The
+/// `[render]` table, which cannot be animated, is validated when the file
+/// is read; the other tables each time a frame is built.
+pub struct Sequence {
+    loader: Loader,
+    path: Option<PathBuf>,
+    render: RenderSettings,
+}
+
+impl fmt::Debug for Sequence {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Sequence")
+            .field("path", &self.path)
+            .field("frames", &self.render.frames)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Sequence {
+    /// Reads the file at `path` with everything it includes.
+    ///
+    /// # Errors
+    /// As [`load`], except errors in tables other than `[render]`, which
+    /// [`Sequence::document`] reports.
+    pub fn load(path: &Path) -> Result<Self, Error> {
+        let text = read_text(path).map_err(|e| Error::io(path, e))?;
+        Self::read(Some(path), text)
+    }
+
+    /// Reads `.rig` text; `path` as for [`parse_str`].
+    ///
+    /// # Errors
+    /// As [`Sequence::load`].
+    pub fn parse_str(text: &str, path: Option<&Path>) -> Result<Self, Error> {
+        Self::read(path, Arc::from(text))
+    }
+
+    fn read(path: Option<&Path>, text: Arc<str>) -> Result<Self, Error> {
+        let mut loader = Loader::new();
+        loader.load_root(path, text)?;
+        let render = match loader.tables("render").first() {
+            Some(t) => tables::render::read(TableReader::new(
+                &loader.sources,
+                t,
+                Time::Constant(tables::render::CONSTANT),
+            )?)?,
+            None => RenderSettings::default(),
+        };
+        Ok(Self {
+            loader,
+            path: path.map(Path::to_path_buf),
+            render,
+        })
+    }
+
+    /// `[render] frames`, when the file sets it.
+    #[must_use]
+    pub fn frames(&self) -> Option<FrameRange> {
+        self.render.frames
+    }
+
+    /// The frame [`load`] reads: the first of [`Sequence::frames`], else
+    /// [`DEFAULT_FRAME`].
+    #[must_use]
+    pub fn default_frame(&self) -> f32 {
+        // Frames of a range are within ±2^24: exact as f32.
+        self.frames().map_or(DEFAULT_FRAME, |r| r.start() as f32)
+    }
+
+    /// The validated document at `frame` (any finite frame).
+    ///
+    /// # Errors
+    /// As [`load_frame`].
+    pub fn document(&self, frame: f32) -> Result<Document, Error> {
+        if !frame.is_finite() {
+            return Err(Error::without_span(
+                ErrorKind::OutOfRange,
+                self.path.clone(),
+                "frame",
+                format!("the frame must be a finite number, got {frame}"),
+            ));
+        }
+        build(&self.loader, self.path.as_deref(), &self.render, frame)
+    }
+
+    fn document_default(&self) -> Result<Document, Error> {
+        self.document(self.default_frame())
+    }
+}
+
+/// Reads the merged tables at `frame` into a document: referenced tables
+/// first (materials before objects; blockers, shadows and textures before
 /// lights).
-fn build(l: &Loader, path: Option<&Path>) -> Result<Document, Error> {
+fn build(
+    l: &Loader,
+    path: Option<&Path>,
+    render: &RenderSettings,
+    frame: f32,
+) -> Result<Document, Error> {
     let s = &l.sources;
+    let at = Time::At(frame);
     let mut doc = Document {
         path: path.map(Path::to_path_buf),
+        render: render.clone(),
         ..Document::default()
     };
-    if let Some(t) = l.tables("render").first() {
-        doc.render = tables::render::read(TableReader::new(s, t)?)?;
-    }
     if let Some(t) = l.tables("camera").first() {
-        doc.camera = tables::camera::read(TableReader::new(s, t)?)?;
+        doc.camera = tables::camera::read(TableReader::new(s, t, at)?)?;
     }
     if let Some(t) = l.tables("fog").first() {
-        doc.fog = Some(tables::fog::read(TableReader::new(s, t)?)?);
+        doc.fog = Some(tables::fog::read(TableReader::new(s, t, at)?)?);
     }
     for t in l.tables("material") {
         doc.materials
-            .push(tables::material::read(TableReader::new(s, t)?)?);
+            .push(tables::material::read(TableReader::new(s, t, at)?)?);
     }
     for t in l.tables("object") {
-        let object = tables::object::read(TableReader::new(s, t)?, &doc.materials)?;
+        let object = tables::object::read(TableReader::new(s, t, at)?, &doc.materials)?;
         doc.objects.push(object);
     }
     for t in l.tables("blocker") {
         doc.blockers
-            .push(tables::blocker::read(TableReader::new(s, t)?)?);
+            .push(tables::blocker::read(TableReader::new(s, t, at)?)?);
     }
     for t in l.tables("shadow") {
         doc.shadows
-            .push(tables::shadow::read(TableReader::new(s, t)?)?);
+            .push(tables::shadow::read(TableReader::new(s, t, at)?)?);
     }
     for t in l.tables("texture") {
         doc.textures
-            .push(tables::texture::read(TableReader::new(s, t)?)?);
+            .push(tables::texture::read(TableReader::new(s, t, at)?)?);
     }
     for t in l.tables("light") {
-        let light = tables::light::read(TableReader::new(s, t)?, &doc)?;
+        let light = tables::light::read(TableReader::new(s, t, at)?, &doc)?;
         doc.lights.push(light);
     }
     Ok(doc)

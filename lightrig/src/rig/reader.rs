@@ -6,6 +6,7 @@ use super::error::{Error, ErrorKind};
 use super::load::RawTable;
 use super::node::{FileId, Node, NodeKind, Sources};
 use super::tables;
+use crate::anim::{Curve, Interpolation, Key};
 use glam::{Vec2, Vec3};
 use std::fmt::Write as _;
 use std::ops::Range;
@@ -191,6 +192,34 @@ fn show_number(x: f64) -> String {
     }
 }
 
+/// The frame values are read at, or why they must be constants.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Time {
+    /// Keyed values (curves) are evaluated at this frame.
+    At(f32),
+    /// Keyed values are an error; the text (a help line) says why.
+    Constant(&'static str),
+}
+
+/// Why an element of a value cannot be keyed on its own.
+const ELEMENT_CONSTANT: &str = "key the whole value, not one of its elements";
+
+/// How a constant of a numeric getter is written.
+#[derive(Clone, Copy, Debug)]
+enum Form {
+    /// A number.
+    Scalar,
+    /// An array of numbers ("3 numbers [x, y, z]").
+    Vector(&'static str),
+    /// A number (used for every component) or an array of numbers.
+    ScalarOrVector(&'static str),
+}
+
+/// A frame number as shown in messages: `12`, `12.5`.
+fn show_frame(frame: f32) -> String {
+    frame.to_string()
+}
+
 /// One value of a table, with where it is and how to name it in errors.
 #[derive(Clone)]
 pub(crate) struct Val<'a> {
@@ -203,11 +232,29 @@ pub(crate) struct Val<'a> {
     pub path: String,
     /// The span of the key it belongs to (for "this key conflicts").
     pub key_span: Range<usize>,
+    /// The frame keyed values are read at.
+    pub time: Time,
 }
 
 impl<'a> Val<'a> {
-    /// An error pointing at the value.
+    /// An error about the value: at the value when it is a constant; at
+    /// its key, with "at frame N" added to the message, when it is keyed
+    /// (the problem is then the curve's value at the frame being read).
     pub fn error(&self, kind: ErrorKind, message: impl Into<String>) -> Error {
+        match self.time {
+            Time::At(frame) if self.is_animated() => self.sources.error(
+                kind,
+                self.file,
+                self.key_span.clone(),
+                self.path.clone(),
+                format!("{} at frame {}", message.into(), show_frame(frame)),
+            ),
+            _ => self.raw_error(kind, message),
+        }
+    }
+
+    /// An error pointing at the value as written.
+    fn raw_error(&self, kind: ErrorKind, message: impl Into<String>) -> Error {
         self.sources.error(
             kind,
             self.file,
@@ -215,6 +262,43 @@ impl<'a> Val<'a> {
             self.path.clone(),
             message,
         )
+    }
+
+    /// Whether the value is written as keys: an inline table (`{ keys =
+    /// ..., interpolation = ... }`) or a non-empty array of `[frame, value]`
+    /// pairs. (The getters of numbers and vectors also take a malformed
+    /// curve for one, to say what is wrong with it.)
+    pub fn is_animated(&self) -> bool {
+        match &self.node.kind {
+            NodeKind::Table(_) => true,
+            NodeKind::Array(items) => {
+                !items.is_empty()
+                    && items.iter().all(|k| {
+                        matches!(&k.kind, NodeKind::Array(kv)
+                            if kv.len() == 2
+                                && matches!(kv[0].kind, NodeKind::Int(_) | NodeKind::Float(_)))
+                    })
+            }
+            _ => false,
+        }
+    }
+
+    /// An error for a keyed value where only a constant is allowed; `help`
+    /// says what to do instead.
+    pub fn not_animatable(&self, help: &str) -> Error {
+        self.raw_error(
+            ErrorKind::WrongType,
+            format!("expected a constant, got keys ({})", self.time_word()),
+        )
+        .with_help(help)
+    }
+
+    fn time_word(&self) -> &'static str {
+        if matches!(self.node.kind, NodeKind::Table(_)) {
+            "a curve table"
+        } else {
+            "an array of arrays"
+        }
     }
 
     /// An error pointing at the key.
@@ -229,10 +313,15 @@ impl<'a> Val<'a> {
     }
 
     fn wrong_type(&self, expected: &str) -> Error {
-        self.error(
+        let e = self.raw_error(
             ErrorKind::WrongType,
             format!("expected {expected}, got {}", self.node.kind.type_name()),
-        )
+        );
+        if self.is_animated() {
+            e.with_help("only numbers and vectors can be animated")
+        } else {
+            e
+        }
     }
 
     fn child(&self, i: usize, node: &'a Node) -> Val<'a> {
@@ -242,21 +331,22 @@ impl<'a> Val<'a> {
             file: self.file,
             path: format!("{}[{i}]", self.path),
             key_span: self.key_span.clone(),
+            time: Time::Constant(ELEMENT_CONSTANT),
         }
     }
 
-    /// A finite number (an integer or a float).
-    pub fn number(&self) -> Result<f64, Error> {
+    /// A finite number (an integer or a float), constant.
+    fn number(&self) -> Result<f64, Error> {
         let x = match &self.node.kind {
             NodeKind::Int(Some(i)) => *i as f64,
             NodeKind::Int(None) => {
-                return Err(self.error(ErrorKind::OutOfRange, "integer too large"));
+                return Err(self.raw_error(ErrorKind::OutOfRange, "integer too large"));
             }
             NodeKind::Float(x) => *x,
             _ => return Err(self.wrong_type("a number")),
         };
         if !x.is_finite() {
-            return Err(self.error(
+            return Err(self.raw_error(
                 ErrorKind::OutOfRange,
                 format!("expected a finite number, got {}", show_number(x)),
             ));
@@ -264,18 +354,18 @@ impl<'a> Val<'a> {
         Ok(x)
     }
 
-    /// A finite number within `bounds`, as an `f32`.
-    pub fn f32(&self, bounds: Bounds) -> Result<f32, Error> {
+    /// A constant finite number within `bounds`, as an `f32`.
+    fn scalar(&self, bounds: Bounds) -> Result<f32, Error> {
         let x = self.number()?;
         let y = x as f32;
         if !y.is_finite() {
-            return Err(self.error(
+            return Err(self.raw_error(
                 ErrorKind::OutOfRange,
                 format!("{x} is too large for a 32-bit float"),
             ));
         }
         if !bounds.contains(f64::from(y)) {
-            return Err(self.error(
+            return Err(self.raw_error(
                 ErrorKind::OutOfRange,
                 format!("must be {}, got {}", bounds.describe(), show_number(x)),
             ));
@@ -283,12 +373,228 @@ impl<'a> Val<'a> {
         Ok(y)
     }
 
-    /// An integer in `lo..=hi`.
+    /// A finite number within `bounds`, as an `f32`: a constant, or keys
+    /// evaluated at the frame being read.
+    pub fn f32(&self, bounds: Bounds) -> Result<f32, Error> {
+        let [x] = self.numbers::<1>(Form::Scalar, bounds)?;
+        Ok(x)
+    }
+
+    /// Whether the value, read as `form`, is written as keys rather than a
+    /// constant: any table; for a number any array; for a vector an array
+    /// whose first element is an array or a table.
+    fn written_as_keys(&self, form: Form) -> bool {
+        match (&self.node.kind, form) {
+            (NodeKind::Table(_), _) | (NodeKind::Array(_), Form::Scalar) => true,
+            (NodeKind::Array(items), _) => items
+                .first()
+                .is_some_and(|k| matches!(k.kind, NodeKind::Array(_) | NodeKind::Table(_))),
+            _ => false,
+        }
+    }
+
+    /// `N` numbers written as `form` (constant or keyed), each finite and
+    /// within `bounds` (a keyed value at the frame being read).
+    fn numbers<const N: usize>(&self, form: Form, bounds: Bounds) -> Result<[f32; N], Error> {
+        if !self.written_as_keys(form) {
+            return self.constant(form, bounds);
+        }
+        let frame = match self.time {
+            Time::At(frame) => frame,
+            Time::Constant(why) => return Err(self.not_animatable(why)),
+        };
+        let curve = self.curve::<N>(form)?;
+        let value = curve.eval(frame);
+        for (i, &x) in value.iter().enumerate() {
+            let path = if N == 1 {
+                self.path.clone()
+            } else {
+                format!("{}[{i}]", self.path)
+            };
+            let problem = if !x.is_finite() {
+                format!("the curve reaches {}", show_number(f64::from(x)))
+            } else if !bounds.contains(f64::from(x)) {
+                format!("must be {}, got {x}", bounds.describe())
+            } else {
+                continue;
+            };
+            let e = self.sources.error(
+                ErrorKind::OutOfRange,
+                self.file,
+                self.key_span.clone(),
+                path,
+                format!("{problem} at frame {}", show_frame(frame)),
+            );
+            return Err(if curve.interpolation() == Interpolation::CatmullRom {
+                e.with_help(
+                    "catmull-rom interpolation can overshoot its keys; \"smooth\" never does",
+                )
+            } else {
+                e
+            });
+        }
+        Ok(value)
+    }
+
+    /// `N` constant numbers written as `form`, within `bounds`.
+    fn constant<const N: usize>(&self, form: Form, bounds: Bounds) -> Result<[f32; N], Error> {
+        let vector = |what: &str| -> Result<[f32; N], Error> {
+            let v = self.array(N, what)?;
+            let mut out = [0.0; N];
+            for (o, e) in out.iter_mut().zip(&v) {
+                *o = e.scalar(bounds)?;
+            }
+            Ok(out)
+        };
+        match form {
+            Form::Scalar => Ok([self.scalar(bounds)?; N]),
+            Form::Vector(what) => vector(what),
+            Form::ScalarOrVector(what) => match &self.node.kind {
+                NodeKind::Array(_) => vector(what),
+                NodeKind::Int(_) | NodeKind::Float(_) => Ok([self.scalar(bounds)?; N]),
+                _ => Err(self.wrong_type(&format!("a number or an array of {what}"))),
+            },
+        }
+    }
+
+    /// The curve the value's keys describe: `[[frame, value], ...]`
+    /// (linear) or `{ keys = [[frame, value], ...], interpolation = "..." }`,
+    /// each value a constant written as `form`, frames strictly increasing.
+    fn curve<const N: usize>(&self, form: Form) -> Result<Curve<N>, Error> {
+        let (list, interpolation) = match &self.node.kind {
+            NodeKind::Table(entries) => self.curve_table(entries)?,
+            _ => (self.clone(), Interpolation::default()),
+        };
+        let NodeKind::Array(items) = &list.node.kind else {
+            return Err(list.wrong_type("an array of keys [[frame, value], ...]"));
+        };
+        if items.is_empty() {
+            return Err(list.raw_error(
+                ErrorKind::WrongType,
+                "expected keys [[frame, value], ...], got an empty array",
+            ));
+        }
+        let mut keys: Vec<Key<N>> = Vec::with_capacity(items.len());
+        for (i, item) in items.iter().enumerate() {
+            let k = list.child(i, item);
+            let pair = match &item.kind {
+                NodeKind::Array(pair) if pair.len() == 2 => pair,
+                NodeKind::Array(pair) => {
+                    return Err(k.raw_error(
+                        ErrorKind::WrongType,
+                        format!("expected a key [frame, value], got {} elements", pair.len()),
+                    ))
+                }
+                other => {
+                    let e = k.raw_error(
+                        ErrorKind::WrongType,
+                        format!("expected a key [frame, value], got {}", other.type_name()),
+                    );
+                    return Err(match form {
+                        Form::Scalar => e.with_help(
+                            "a number is a constant (`intensity = 1.5`) or keys \
+                             (`intensity = [[1, 0.0], [24, 1.5]]`)",
+                        ),
+                        _ => e,
+                    });
+                }
+            };
+            let f = k.child(0, &pair[0]);
+            let frame = f.scalar(Bounds::ANY)?;
+            let value = k.child(1, &pair[1]).constant::<N>(form, Bounds::ANY)?;
+            if let Some(previous) = keys.last() {
+                if frame == previous.frame {
+                    return Err(f.raw_error(
+                        ErrorKind::InvalidValue,
+                        format!("frame {} is keyed twice", show_frame(frame)),
+                    ));
+                }
+                if frame < previous.frame {
+                    return Err(f
+                        .raw_error(
+                            ErrorKind::InvalidValue,
+                            format!(
+                                "keys must be in increasing frame order: frame {} comes after \
+                                 frame {}",
+                                show_frame(frame),
+                                show_frame(previous.frame)
+                            ),
+                        )
+                        .with_help("sort the keys by frame"));
+                }
+            }
+            keys.push(Key::new(frame, value));
+        }
+        // The keys were checked above, so this does not fail.
+        Curve::new(keys, interpolation)
+            .map_err(|e| self.raw_error(ErrorKind::InvalidValue, e.to_string()))
+    }
+
+    /// The `keys` and `interpolation` of a curve table.
+    fn curve_table(
+        &self,
+        entries: &'a [(super::node::Key, Node)],
+    ) -> Result<(Val<'a>, Interpolation), Error> {
+        let mut list = None;
+        let mut interpolation = Interpolation::default();
+        for (key, node) in entries {
+            let v = Val {
+                sources: self.sources,
+                node,
+                file: self.file,
+                path: format!("{}.{}", self.path, key.name),
+                key_span: key.span.clone(),
+                time: Time::Constant(ELEMENT_CONSTANT),
+            };
+            match key.name.as_str() {
+                "keys" => list = Some(v),
+                "interpolation" => interpolation = v.word(&Interpolation::ALL)?,
+                other => {
+                    let known = ["keys", "interpolation"];
+                    let help = closest(other, known).map(|k| format!("did you mean `{k}`?"));
+                    return Err(self
+                        .sources
+                        .error(
+                            ErrorKind::UnknownKey,
+                            self.file,
+                            key.span.clone(),
+                            v.path.clone(),
+                            format!("unknown key `{other}` in a curve (it takes `keys` and `interpolation`)"),
+                        )
+                        .with_help_opt(help));
+                }
+            }
+        }
+        let list = list.ok_or_else(|| {
+            self.raw_error(
+                ErrorKind::MissingKey,
+                "a curve table needs `keys = [[frame, value], ...]`",
+            )
+        })?;
+        Ok((list, interpolation))
+    }
+
+    /// An integer in `lo..=hi`, constant (integers cannot be animated).
     pub fn int(&self, lo: i64, hi: i64) -> Result<i64, Error> {
         let i = match &self.node.kind {
             NodeKind::Int(Some(i)) => *i,
             NodeKind::Int(None) => {
                 return Err(self.error(ErrorKind::OutOfRange, "integer too large"));
+            }
+            NodeKind::Array(_) | NodeKind::Table(_) => {
+                let help = match self.time {
+                    Time::Constant(why) => why,
+                    Time::At(_) => "write one integer; only numbers and vectors can be animated",
+                };
+                return Err(self
+                    .raw_error(
+                        ErrorKind::WrongType,
+                        format!(
+                            "an integer cannot be animated: expected a constant integer, got {}",
+                            self.node.kind.type_name()
+                        ),
+                    )
+                    .with_help(help));
             }
             _ => return Err(self.wrong_type("an integer")),
         };
@@ -343,7 +649,7 @@ impl<'a> Val<'a> {
             return Err(self.wrong_type(&format!("an array of {what}")));
         };
         if items.len() != n {
-            return Err(self.error(
+            return Err(self.raw_error(
                 ErrorKind::WrongType,
                 format!("expected an array of {what}, got {} elements", items.len()),
             ));
@@ -359,30 +665,26 @@ impl<'a> Val<'a> {
             .collect()
     }
 
-    /// `[x, y, z]`, each finite and within `bounds`.
+    /// `[x, y, z]`, each finite and within `bounds`: a constant, or keys
+    /// evaluated at the frame being read.
     pub fn vec3(&self, bounds: Bounds) -> Result<Vec3, Error> {
-        let v = self.array(3, "3 numbers [x, y, z]")?;
-        Ok(Vec3::new(
-            v[0].f32(bounds)?,
-            v[1].f32(bounds)?,
-            v[2].f32(bounds)?,
-        ))
+        let v = self.numbers::<3>(Form::Vector("3 numbers [x, y, z]"), bounds)?;
+        Ok(Vec3::from_array(v))
     }
 
-    /// `[r, g, b]`, each finite and >= 0.
+    /// `[r, g, b]`, each finite and >= 0 (constant or keyed).
     pub fn color(&self) -> Result<Vec3, Error> {
-        let v = self.array(3, "3 numbers [r, g, b]")?;
-        let b = Bounds::NON_NEG;
-        Ok(Vec3::new(v[0].f32(b)?, v[1].f32(b)?, v[2].f32(b)?))
+        let v = self.numbers::<3>(Form::Vector("3 numbers [r, g, b]"), Bounds::NON_NEG)?;
+        Ok(Vec3::from_array(v))
     }
 
-    /// `[x, y]`, each finite and within `bounds`.
+    /// `[x, y]`, each finite and within `bounds` (constant or keyed).
     pub fn vec2(&self, bounds: Bounds) -> Result<Vec2, Error> {
-        let v = self.array(2, "2 numbers [x, y]")?;
-        Ok(Vec2::new(v[0].f32(bounds)?, v[1].f32(bounds)?))
+        let v = self.numbers::<2>(Form::Vector("2 numbers [x, y]"), bounds)?;
+        Ok(Vec2::from_array(v))
     }
 
-    /// A non-zero `[x, y, z]` (a direction or normal).
+    /// A non-zero `[x, y, z]` (a direction or normal; constant or keyed).
     pub fn direction(&self) -> Result<Vec3, Error> {
         let v = self.vec3(Bounds::ANY)?;
         if v.try_normalize().is_none() {
@@ -391,22 +693,18 @@ impl<'a> Val<'a> {
         Ok(v)
     }
 
-    /// A number (used on all three axes) or `[x, y, z]`, within `bounds`.
+    /// A number (used on all three axes) or `[x, y, z]`, within `bounds`
+    /// (constant or keyed; each key may be either form).
     pub fn scalar_or_vec3(&self, bounds: Bounds) -> Result<Vec3, Error> {
-        match &self.node.kind {
-            NodeKind::Array(_) => self.vec3(bounds),
-            NodeKind::Int(_) | NodeKind::Float(_) => Ok(Vec3::splat(self.f32(bounds)?)),
-            _ => Err(self.wrong_type("a number or an array of 3 numbers [x, y, z]")),
-        }
+        let form = Form::ScalarOrVector("3 numbers [x, y, z]");
+        Ok(Vec3::from_array(self.numbers::<3>(form, bounds)?))
     }
 
-    /// A number (used for both) or `[x, y]`, within `bounds`.
+    /// A number (used for both) or `[x, y]`, within `bounds` (constant or
+    /// keyed; each key may be either form).
     pub fn scalar_or_vec2(&self, bounds: Bounds) -> Result<Vec2, Error> {
-        match &self.node.kind {
-            NodeKind::Array(_) => self.vec2(bounds),
-            NodeKind::Int(_) | NodeKind::Float(_) => Ok(Vec2::splat(self.f32(bounds)?)),
-            _ => Err(self.wrong_type("a number or an array of 2 numbers [x, y]")),
-        }
+        let form = Form::ScalarOrVector("2 numbers [x, y]");
+        Ok(Vec2::from_array(self.numbers::<2>(form, bounds)?))
     }
 
     /// A string, or an array of strings: each with its value (for errors).
@@ -444,12 +742,13 @@ pub(crate) struct TableReader<'a> {
     table: &'a RawTable,
     label: String,
     used: Vec<bool>,
+    time: Time,
 }
 
 impl<'a> TableReader<'a> {
-    /// A reader over `table`; fails on the first key its kind does not
-    /// accept, with a did-you-mean.
-    pub fn new(sources: &'a Sources, table: &'a RawTable) -> Result<Self, Error> {
+    /// A reader over `table` whose keyed values are read at `time`; fails
+    /// on the first key its kind does not accept, with a did-you-mean.
+    pub fn new(sources: &'a Sources, table: &'a RawTable, time: Time) -> Result<Self, Error> {
         let spec = table.spec;
         let label = match &table.name {
             Some(name) => format!("{} {name:?}", table_label(spec)),
@@ -461,6 +760,7 @@ impl<'a> TableReader<'a> {
             table,
             label,
             used,
+            time,
         };
         if let Some(e) = table
             .entries
@@ -521,7 +821,22 @@ impl<'a> TableReader<'a> {
             file: e.file,
             path: format!("{} → {key}", self.label),
             key_span: e.key.span.clone(),
+            time: self.time,
         })
+    }
+
+    /// The frame keyed values are read at; `None` for a table whose values
+    /// are constants.
+    pub fn frame(&self) -> Option<f32> {
+        match self.time {
+            Time::At(frame) => Some(frame),
+            Time::Constant(_) => None,
+        }
+    }
+
+    /// Whether the table sets `key` to keys (a curve).
+    pub fn animated(&self, key: &str) -> bool {
+        self.peek(key).is_some_and(|v| v.is_animated())
     }
 
     /// The value of `key`, marking it used.

@@ -45,6 +45,12 @@ pub(crate) fn frame_supersedes(key: &str, value: &Node) -> &'static [&'static st
 pub(crate) fn read_placement(r: &mut TableReader<'_>, what: &str) -> Result<Placement, Error> {
     let look_at = ["from", "to", "up"];
     if let Some(t) = r.take("transform") {
+        if t.is_animated() {
+            return Err(t.not_animatable(
+                "a `transform` matrix cannot be animated (its entries would not interpolate \
+                 to a rotation); animate `from`, `to` and `up` instead",
+            ));
+        }
         if let Some(k) = look_at.iter().find(|k| r.has(k)) {
             return Err(r.conflict(
                 "transform",

@@ -287,7 +287,7 @@ fn read_cut(r: &mut TableReader<'_>, edge_curve: EdgeCurve) -> Result<CutParams,
         if off <= on {
             return Err(error_at_first(
                 r,
-                &["cutoff"],
+                &["cutoff", "cuton"],
                 ErrorKind::OutOfRange,
                 format!("`cutoff` ({off}) must be greater than `cuton` ({on})"),
             ));

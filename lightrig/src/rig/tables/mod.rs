@@ -17,7 +17,7 @@ use super::error::{Error, ErrorKind};
 use super::reader::{Bounds, TableReader};
 use crate::params::{EdgeCurve, SideEdges};
 use glam::Vec3;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The edge curves as spelled in files.
 pub(crate) const EDGE_CURVES: [(&str, EdgeCurve); 3] = [
@@ -68,7 +68,9 @@ pub(crate) fn default_up(axis: Vec3) -> Vec3 {
     }
 }
 
-/// An error at the first of `keys` the table sets, or at its header.
+/// An error at the first of `keys` the table sets, or at its header. When
+/// one of `keys` is keyed, the message says at which frame (an error about
+/// a keyed value itself also points at its key).
 pub(crate) fn error_at_first(
     r: &TableReader<'_>,
     keys: &[&str],
@@ -76,15 +78,21 @@ pub(crate) fn error_at_first(
     message: String,
 ) -> Error {
     match keys.iter().find_map(|k| r.peek(k)) {
-        Some(v) => v.error(kind, message),
+        Some(v) if v.is_animated() => v.error(kind, message),
+        Some(v) => match r.frame().filter(|_| keys.iter().any(|k| r.animated(k))) {
+            Some(frame) => v.error(kind, format!("{message} at frame {frame}")),
+            None => v.error(kind, message),
+        },
         None => r.header_error(kind, message),
     }
 }
 
 /// `key` as a file path, if present: a non-empty string, resolved against
-/// the folder of the file that sets it (absolute paths are kept). Whether
-/// the file exists is for whoever reads it (the renderer names the path
-/// when it cannot).
+/// the folder of the file that sets it (absolute paths are kept), with its
+/// frame-number patterns (`####`, `%04d`) replaced by the frame being read,
+/// rounded down ([`crate::anim::frame_path`]; the folder is not searched
+/// for patterns). Whether the file exists is for whoever reads it (the
+/// renderer names the path when it cannot).
 pub(crate) fn read_path(r: &mut TableReader<'_>, key: &str) -> Result<Option<PathBuf>, Error> {
     let Some(v) = r.take(key) else {
         return Ok(None);
@@ -93,5 +101,10 @@ pub(crate) fn read_path(r: &mut TableReader<'_>, key: &str) -> Result<Option<Pat
     if file.is_empty() {
         return Err(v.error(ErrorKind::InvalidValue, "the file name is empty"));
     }
+    let file = match r.frame() {
+        // Saturates for absurd frames; a frame of a FrameRange is exact.
+        Some(frame) => crate::anim::frame_path(Path::new(file), frame.floor() as i64),
+        None => PathBuf::from(file),
+    };
     Ok(Some(r.folder_of(&v).join(file)))
 }

@@ -1,9 +1,16 @@
-//! `[render]`: image size, sampling and the pixel filter.
+//! `[render]`: image size, sampling, the pixel filter and the frames of
+//! the shot. Its values are the same for every frame: keys are an error
+//! here (the table is read before the frame is known).
 
-use super::super::error::Error;
-use super::super::node::Node;
-use super::super::reader::{Arity, Bounds, TableReader, TableSpec};
+use super::super::error::{Error, ErrorKind};
+use super::super::node::{Node, NodeKind};
+use super::super::reader::{Arity, Bounds, TableReader, TableSpec, Val};
+use crate::anim::{FrameRange, MAX_FRAME};
 use crate::params::{PixelFilter, RenderSettings};
+
+/// Why `[render]` values cannot be keyed (the help of that error).
+pub(crate) const CONSTANT: &str =
+    "the [render] settings are the same for every frame and cannot be animated";
 
 pub(crate) const SPEC: TableSpec = TableSpec {
     name: "render",
@@ -15,6 +22,7 @@ pub(crate) const SPEC: TableSpec = TableSpec {
         "filter",
         "filter_radius",
         "background",
+        "frames",
     ],
     supersedes,
 };
@@ -80,6 +88,7 @@ pub(crate) fn read(mut r: TableReader<'_>) -> Result<RenderSettings, Error> {
         },
     };
     let background = r.color_or("background", d.background)?;
+    let frames = r.take("frames").map(|v| read_frames(&v)).transpose()?;
     r.finish()?;
     Ok(RenderSettings {
         width,
@@ -87,5 +96,23 @@ pub(crate) fn read(mut r: TableReader<'_>) -> Result<RenderSettings, Error> {
         spp,
         filter,
         background,
+        frames,
     })
+}
+
+/// `frames = "1-48"`, `"1-48:4"`, `"12"`, or one integer.
+fn read_frames(v: &Val<'_>) -> Result<FrameRange, Error> {
+    let range = match &v.node.kind {
+        NodeKind::Int(_) => FrameRange::single(v.int(-MAX_FRAME, MAX_FRAME)?),
+        NodeKind::Str(s) => FrameRange::parse(s),
+        _ => {
+            return Err(v
+                .error(
+                    ErrorKind::WrongType,
+                    format!("expected a frame range, got {}", v.node.kind.type_name()),
+                )
+                .with_help("write e.g. `frames = \"1-48\"`, `\"1-48:4\"` (every 4th) or `12`"))
+        }
+    };
+    range.map_err(|e| v.error(ErrorKind::InvalidValue, e.message()))
 }

@@ -271,11 +271,10 @@ fn load_frame_reads_a_file_and_its_includes_at_that_frame() {
     // The shot's curve overrides the base's; the base's `from` stays keyed.
     assert_eq!(intensity(&doc), 3.0);
     assert_close(from(&doc).x, 10.0 / 47.0);
-    assert_eq!(rig::load(&dir.join("shot.rig")).unwrap(), {
-        let mut d = rig::load_frame(&dir.join("shot.rig"), 1.0).unwrap();
-        d.path = Some(dir.join("shot.rig"));
-        d
-    });
+    assert_eq!(
+        rig::load(&dir.join("shot.rig")).unwrap(),
+        rig::load_frame(&dir.join("shot.rig"), 1.0).unwrap()
+    );
     // An out-of-range value in the included file names that file.
     std::fs::write(
         dir.join("base.rig"),

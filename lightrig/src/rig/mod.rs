@@ -39,6 +39,20 @@
 //! other tables append. A name used twice for one kind of table in
 //! one file is an error, and so is an include cycle.
 //!
+//! # Animation
+//! Any number or vector outside `[render]` may be written as keys instead
+//! of a constant: `intensity = [[1, 0.0], [24, 1.5]]`, `from = [[1, [0, 5,
+//! 0]], [48, [2, 5, 0]]]`, or `{ keys = [...], interpolation = "smooth" }`
+//! (see [`crate::anim::Interpolation`]). The table readers do not know: the
+//! reader's number and vector getters evaluate keys at the frame being read
+//! ([`load_frame`], [`parse_str_frame`], [`Sequence::document`]; [`load`]
+//! and [`parse_str`] read the first frame of `[render] frames`, or frame
+//! 1), and every check then applies to that frame's value, its errors
+//! saying "at frame N" and pointing at the key. Integers, words, strings,
+//! `transform` matrices and `[render]` cannot be keyed. A texture's or
+//! shadow map's file name may carry a frame number (`rain.####.png`,
+//! [`crate::anim::frame_path`]). Each frame is read independently.
+//!
 //! # Example
 //! ```
 //! let doc = lightrig::rig::parse_str(

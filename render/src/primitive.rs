@@ -22,9 +22,10 @@ use lightrig::Primitive;
 use std::f32::consts::TAU;
 
 /// Segments around every circle (disk, cylinder, cone, sphere's longitude):
-/// at 64, a facet spans 5.6 degrees, which leaves no visible polygon edge on
-/// a silhouette a few hundred pixels across.
-pub const SEGMENTS: u32 = 64;
+/// at 96 (as the peers' tessellation of the same scene), a facet spans
+/// 3.75 degrees, so a flat-shaded cylinder 200 pixels across shows no
+/// facets in its shading or on its silhouette.
+pub const SEGMENTS: u32 = 96;
 
 /// Segments around the torus's main ring.
 pub const TORUS_MAJOR: u32 = 96;
@@ -227,7 +228,7 @@ mod tests {
             (
                 Primitive::Sphere { radius: 1.0 },
                 4.0 / 3.0 * pi,
-                2 * 64 * 31,
+                2 * SEGMENTS as usize * (SEGMENTS as usize / 2 - 1),
             ),
             (
                 Primitive::Cylinder {
@@ -235,7 +236,7 @@ mod tests {
                     height: 2.0,
                 },
                 2.0 * pi,
-                4 * 64,
+                4 * SEGMENTS as usize,
             ),
             (
                 Primitive::Cone {
@@ -243,7 +244,7 @@ mod tests {
                     height: 3.0,
                 },
                 pi,
-                2 * 64,
+                2 * SEGMENTS as usize,
             ),
             (
                 Primitive::Torus {

@@ -16,6 +16,7 @@ Examples:
   lightrig probe examples/probe.rig --at 0,0,0
   lightrig probe examples/probe.rig --at 0,0,0 --at 1,0,-2 --light key --json
   lightrig probe examples/probe.rig --points points.txt --json > meter.jsonl
+  lightrig probe shot.rig --at 0,1,0 --frame 24
 
 Factors (each in [0, 1] unless noted; 1 when the light does not use the feature):
   cuton, cutoff  near/far truncation along the light's axis
@@ -50,6 +51,17 @@ pub struct ProbeArgs {
     /// lines) for several points.
     #[arg(long)]
     pub json: bool,
+    /// The frame whose animated values are probed (a frame number; may be
+    /// fractional). Default: the first frame of `[render] frames`, else 1.
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = parse_frame)]
+    pub frame: Option<f32>,
+}
+
+fn parse_frame(s: &str) -> std::result::Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(f) if f.is_finite() => Ok(f),
+        _ => Err(format!("expected a frame number, got `{s}`")),
+    }
 }
 
 fn parse_point(s: &str) -> std::result::Result<Vec3, String> {
@@ -88,7 +100,11 @@ fn read_points(path: &Path) -> Result<Vec<Vec3>> {
 
 /// Runs the probe.
 pub fn run(args: ProbeArgs) -> Result<()> {
-    let doc = lightrig::rig::load(&args.scene).map_err(rig_report)?;
+    let doc = match args.frame {
+        Some(frame) => lightrig::rig::load_frame(&args.scene, frame),
+        None => lightrig::rig::load(&args.scene),
+    }
+    .map_err(rig_report)?;
     let mut points = args.at.clone();
     if let Some(file) = &args.points {
         points.extend(read_points(file)?);
@@ -99,13 +115,15 @@ pub fn run(args: ProbeArgs) -> Result<()> {
             "no points to probe"
         ));
     }
-    let lights = compile(&doc, args.light.as_deref())?;
+    let scene = render::Scene::from_document(&doc).map_err(|e| miette!("{e}"))?;
+    let lights = compile(&doc, &scene, args.light.as_deref())?;
+    let occ = render::shadow::SceneOccluder::new(&scene, scene.shadows());
     let object = args
         .object
         .as_ref()
         .map(|name| (name.clone(), object_ignores(&doc, name)));
     for p in &points {
-        let v = report(*p, &doc, &lights, object.as_ref());
+        let v = report(*p, &lights, &occ, object.as_ref());
         if args.json {
             println!("{v}");
         } else {
@@ -123,22 +141,24 @@ fn object_ignores(doc: &Document, name: &str) -> Vec<String> {
         .unwrap_or_default()
 }
 
+/// The lights to probe, compiled by the renderer's scene (so textures are
+/// loaded, shadow maps rendered from the scene's geometry, and ray-traced
+/// shadows answered by its BVH), each with its `[[light]]` table (lights
+/// that a mesh file brings have none).
 fn compile<'a>(
     doc: &'a Document,
+    scene: &'a render::Scene,
     only: Option<&str>,
-) -> Result<Vec<(&'a lightrig::LightDesc, Light)>> {
-    let mut out = Vec::new();
-    for d in &doc.lights {
-        if only.is_some_and(|n| n != d.name) {
-            continue;
-        }
-        let light = Light::compile_with(d, &resources)
-            .map_err(|e| miette!("{}: {e}", scene_context(doc)))?;
-        out.push((d, light));
-    }
+) -> Result<Vec<(Option<&'a lightrig::LightDesc>, &'a Light)>> {
+    let out: Vec<_> = scene
+        .lights()
+        .iter()
+        .filter(|l| only.is_none_or(|n| n == l.name))
+        .map(|l| (doc.lights.iter().find(|d| d.name == l.name), l))
+        .collect();
     if let Some(name) = only {
         if out.is_empty() {
-            let names: Vec<&str> = doc.lights.iter().map(|l| l.name.as_str()).collect();
+            let names: Vec<&str> = scene.lights().iter().map(|l| l.name.as_str()).collect();
             return Err(miette!(
                 help = format!("the lights are: {}", names.join(", ")),
                 "{}: no light named `{name}`",
@@ -156,18 +176,18 @@ fn arr(v: Vec3) -> Value {
 /// The probe's answer for one point, as JSON (the documented schema).
 fn report(
     p: Vec3,
-    _doc: &Document,
-    lights: &[(&lightrig::LightDesc, Light)],
+    lights: &[(Option<&lightrig::LightDesc>, &Light)],
+    occ: &render::shadow::SceneOccluder<'_>,
     object: Option<&(String, Vec<String>)>,
 ) -> Value {
     let lights: Vec<Value> = lights
         .iter()
         .map(|(desc, light)| {
-            let probe = light.probe(p);
+            let probe = light.probe_with(p, occ);
             let f = probe.factors;
             let mut v = json!({
-                "name": desc.name,
-                "enabled": desc.enabled,
+                "name": light.name,
+                "enabled": light.enabled,
                 "color": arr(probe.color),
                 "ultraviolet": probe.ultraviolet,
                 "direction": arr(probe.to_light),
@@ -187,13 +207,11 @@ fn report(
                 },
             });
             if let Some((name, ignores)) = object {
-                v["selected"] = json!(select::is_lit_by_names(
-                    &desc.name,
-                    &desc.include,
-                    &desc.exclude,
-                    name,
-                    ignores
-                ) && desc.enabled);
+                let selected = match desc {
+                    Some(d) => select::is_lit_by_names(&d.name, &d.include, &d.exclude, name, ignores),
+                    None => !select::any_matches(ignores, &light.name),
+                };
+                v["selected"] = json!(selected && light.enabled);
             }
             v
         })

@@ -77,6 +77,26 @@ pub enum RenderError {
         #[source]
         source: lightrig::LightError,
     },
+    /// A `[[shadow]]` cannot be built: its camera is degenerate, a map
+    /// file is missing, corrupt or of the wrong size, or a map cannot be
+    /// written.
+    #[error("{file}: [[shadow]] \"{shadow}\": {what}")]
+    Shadow {
+        /// The `.rig` file.
+        file: String,
+        /// The shadow's name.
+        shadow: String,
+        /// What is wrong (names the map file when there is one).
+        what: String,
+    },
+    /// The `[fog]` table has a value the fog cannot use.
+    #[error("{file}: [fog]: {what}")]
+    Fog {
+        /// The `.rig` file.
+        file: String,
+        /// What is wrong.
+        what: String,
+    },
     /// Two lights share a name, or a light's name is empty, contains `.`,
     /// or is a reserved EXR layer (`R`, `G`, `B`, `A`, `Z`, `N`, `id`,
     /// `ultraviolet`, `fog`, `beauty`).

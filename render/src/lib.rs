@@ -76,6 +76,7 @@
 
 pub mod camera;
 mod error;
+pub mod fogpass;
 pub mod mesh;
 pub mod output;
 pub mod primitive;
@@ -83,6 +84,7 @@ mod render;
 pub mod sample;
 pub mod scene;
 pub mod shade;
+pub mod shadow;
 
 pub use camera::Camera;
 pub use error::{RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};

@@ -11,7 +11,11 @@
 //! - `R G B A`: the beauty, 32-bit float (so every viewer shows it);
 //! - `<light>.R <light>.G <light>.B` per light, 16-bit half float;
 //! - `Z` (32-bit), `N.X N.Y N.Z` (32-bit), `id` (32-bit float, −1 on a
-//!   miss), `ultraviolet` (32-bit).
+//!   miss), `ultraviolet` (32-bit);
+//! - `fog.R fog.G fog.B` (16-bit), when the scene has fog: the fog alone,
+//!   for compositing. It is already part of each light's layer (a light's
+//!   layer is its surface light plus its fog) and of the beauty: do not add
+//!   it again.
 //!
 //! The display window is the full image; the data window is the render
 //! window (the crop, or all of it).
@@ -55,6 +59,11 @@ pub fn write_exr(frame: &Frame, path: &Path) -> std::result::Result<(), RenderEr
         "ultraviolet",
         f32s(&|i| frame.ultraviolet[i]),
     ));
+    if !frame.fog.is_empty() {
+        for (c, name) in ["fog.R", "fog.G", "fog.B"].iter().enumerate() {
+            channels.push(AnyChannel::new(*name, f16s(&|i| frame.fog[i][c])));
+        }
+    }
 
     let attributes = LayerAttributes {
         layer_position: Vec2(w.x0 as i32, w.y0 as i32),

@@ -4,6 +4,7 @@ use crate::camera::Camera;
 use crate::error::RenderError;
 use crate::sample::{cmj, pixel_seed, Filter};
 use crate::scene::Scene;
+use crate::shadow::SceneOccluder;
 use glam::Vec3;
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
@@ -128,6 +129,9 @@ pub struct Frame {
     pub id: Vec<f32>,
     /// Incident ultraviolet.
     pub ultraviolet: Vec<f32>,
+    /// The fog alone (already part of each light's layer and the beauty);
+    /// empty when the scene has no fog.
+    pub fog: Vec<Vec3>,
     /// Counts and times.
     pub stats: RenderStats,
 }
@@ -141,6 +145,7 @@ struct Tile {
     normal: Vec<Vec3>,
     id: Vec<f32>,
     ultraviolet: Vec<f32>,
+    fog: Vec<Vec3>,
 }
 
 /// Renders the scene at its settings' size and samples.
@@ -276,6 +281,11 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
         normal: vec![Vec3::ZERO; n],
         id: vec![-1.0; n],
         ultraviolet: vec![0.0; n],
+        fog: if scene.fog().is_some() {
+            vec![Vec3::ZERO; n]
+        } else {
+            Vec::new()
+        },
         stats: RenderStats {
             spp: settings.spp,
             camera_rays: n as u64 * u64::from(settings.spp),
@@ -298,6 +308,9 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
             frame.depth[dst.clone()].copy_from_slice(&tile.depth[src.clone()]);
             frame.normal[dst.clone()].copy_from_slice(&tile.normal[src.clone()]);
             frame.id[dst.clone()].copy_from_slice(&tile.id[src.clone()]);
+            if !frame.fog.is_empty() {
+                frame.fog[dst.clone()].copy_from_slice(&tile.fog[src.clone()]);
+            }
             frame.ultraviolet[dst].copy_from_slice(&tile.ultraviolet[src]);
         }
     }
@@ -334,6 +347,7 @@ impl Context<'_> {
             normal: Vec::with_capacity(n),
             id: Vec::with_capacity(n),
             ultraviolet: Vec::with_capacity(n),
+            fog: Vec::with_capacity(n),
         };
         let mut shares = vec![Vec3::ZERO; nl];
         let mut sums = vec![Vec3::ZERO; nl];
@@ -358,6 +372,7 @@ impl Context<'_> {
         let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
         sums.fill(Vec3::ZERO);
         let mut beauty = Vec3::ZERO;
+        let mut fog_sum = Vec3::ZERO;
         let (mut alpha, mut weights, mut ultraviolet) = (0.0f32, 0.0f32, 0.0f32);
         // The sample nearest the centre supplies depth, normal and id.
         let mut nearest = f32::INFINITY;
@@ -366,16 +381,22 @@ impl Context<'_> {
             let (u, v) = cmj(s, self.spp, seed);
             let (dx, dy) = ((2.0 * u - 1.0) * r, (2.0 * v - 1.0) * r);
             let w = self.filter.weight(dx, dy);
-            let sample = self.trace(cx + dx, cy + dy, shares);
+            // The fog march's offset: a second, decorrelated stratified
+            // coordinate of the same deterministic pattern.
+            let jitter = cmj(s, self.spp, seed ^ 0x5bd1_e995).0;
+            let (sample, fog) = self.trace(cx + dx, cy + dy, jitter, shares);
             let d2 = dx * dx + dy * dy;
+            fog_sum += w * fog;
+            // Light shares (surface light plus each light's fog) add up
+            // to the beauty, hit or miss.
+            let mut color = Vec3::ZERO;
+            for (sum, share) in sums.iter_mut().zip(shares.iter()) {
+                *sum += w * *share;
+                color += *share;
+            }
+            beauty += w * color;
             match sample {
                 Some(hit) => {
-                    let mut color = Vec3::ZERO;
-                    for (sum, share) in sums.iter_mut().zip(shares.iter()) {
-                        *sum += w * *share;
-                        color += *share;
-                    }
-                    beauty += w * color;
                     alpha += w;
                     ultraviolet += w * hit.ultraviolet;
                     if d2 < nearest {
@@ -407,15 +428,42 @@ impl Context<'_> {
         tile.normal.push(normal);
         tile.id.push(id);
         tile.ultraviolet.push(ultraviolet * norm);
+        tile.fog.push(fog_sum * norm);
     }
 
     /// Traces the camera ray through image position `(px, py)` and shades
-    /// the hit, writing each light's share into `shares`.
+    /// the hit, writing each light's share (its surface light, dimmed by
+    /// fog extinction, plus its fog) into `shares`; returns the surface
+    /// sample (`None` on a miss) and the ray's fog alone.
     #[inline]
-    fn trace(&self, px: f32, py: f32, shares: &mut [Vec3]) -> Option<SurfaceSample> {
+    fn trace(
+        &self,
+        px: f32,
+        py: f32,
+        jitter: f32,
+        shares: &mut [Vec3],
+    ) -> (Option<SurfaceSample>, Vec3) {
         let ray = self.camera.ray(px, py);
         let scene = self.scene;
-        let hit = scene.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)?;
+        let occ = SceneOccluder::new(scene, scene.shadows());
+        shares.fill(Vec3::ZERO);
+        let Some(hit) = scene.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY) else {
+            let fog = match scene.fog() {
+                Some(f) => {
+                    let t_end = scene.exit_distance(ray.origin, ray.direction);
+                    f.inscatter(
+                        scene.lights(),
+                        &occ,
+                        (ray.origin, ray.direction),
+                        t_end,
+                        jitter,
+                        shares,
+                    )
+                }
+                None => Vec3::ZERO,
+            };
+            return (None, fog);
+        };
         let p = ray.origin + ray.direction * hit.t;
         let v = -ray.direction;
         // Face-forward toward the viewer; the shading normal is flipped to
@@ -432,23 +480,40 @@ impl Context<'_> {
         let object_index = scene.object_of(hit.triangle);
         let material = scene.material_of(hit.triangle);
         let lights = scene.lights();
-        shares.fill(Vec3::ZERO);
         let mut ultraviolet = 0.0;
         for &l in &scene.objects()[object_index as usize].lights {
             let light = &lights[l as usize];
-            let Some(illumination) = light.illuminate(p) else {
+            let Some(illumination) = light.illuminate_with(p, &occ) else {
                 continue;
             };
-            // Shadows (a later issue) scale `illumination` here, by the
-            // visibility of the light from `p`.
             ultraviolet += illumination.ultraviolet;
             shares[l as usize] = material.shade(light, &illumination, n, v);
         }
-        Some(SurfaceSample {
-            t: hit.t,
-            normal: n,
-            object: object_index,
-            ultraviolet,
-        })
+        let fog = match scene.fog() {
+            Some(f) => {
+                let tr = f.transmittance(ray.origin, ray.direction, hit.t);
+                if tr < 1.0 {
+                    shares.iter_mut().for_each(|s| *s *= tr);
+                }
+                f.inscatter(
+                    lights,
+                    &occ,
+                    (ray.origin, ray.direction),
+                    hit.t,
+                    jitter,
+                    shares,
+                )
+            }
+            None => Vec3::ZERO,
+        };
+        (
+            Some(SurfaceSample {
+                t: hit.t,
+                normal: n,
+                object: object_index,
+                ultraviolet,
+            }),
+            fog,
+        )
     }
 }

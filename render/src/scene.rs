@@ -3,13 +3,15 @@
 //! selection of each object.
 
 use crate::error::{file_label, RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
+use crate::fogpass::SceneFog;
 use crate::mesh;
 use crate::primitive::tessellate;
 use crate::shade::Material;
+use crate::shadow::{shadow_pass, Shadows};
 use glam::{Mat3, Mat4, Vec3, Vec3A};
 use lightrig::{
-    CameraDesc, Document, Geometry, Light, LightDesc, PixelFilter, Placement, Primitive,
-    RenderSettings,
+    CameraDesc, Document, Geometry, ImageCache, Light, LightDesc, PixelFilter, Placement,
+    Primitive, RenderSettings, Resources,
 };
 use obvhs::bvh2::builder::build_bvh2_from_tris;
 use obvhs::bvh2::Bvh2;
@@ -88,6 +90,8 @@ pub struct SceneStats {
     pub bvh_build: Duration,
     /// Wall time of tessellation and mesh loading.
     pub geometry: Duration,
+    /// Wall time of the shadow pass (rendering or loading depth maps).
+    pub shadow_pass: Duration,
 }
 
 /// A document turned into something to trace. See [`Scene::from_document`].
@@ -107,6 +111,10 @@ pub struct Scene {
     objects: Vec<SceneObject>,
     materials: Vec<Material>,
     lights: Vec<Light>,
+    shadows: Shadows,
+    fog: Option<SceneFog>,
+    /// World-space bounding box of every triangle (min, max).
+    bounds: (Vec3, Vec3),
     camera: CameraDesc,
     settings: RenderSettings,
     file: String,
@@ -245,14 +253,6 @@ impl Scene {
                 });
             }
         }
-        let lights = light_descs
-            .iter()
-            .map(|l| Light::compile(l, &doc.blockers))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|source| RenderError::Light {
-                file: file.clone(),
-                source,
-            })?;
         let objects = doc
             .objects
             .iter()
@@ -261,7 +261,7 @@ impl Scene {
                 lights: light_descs
                     .iter()
                     .enumerate()
-                    .filter(|(_, l)| is_lit(l, o))
+                    .filter(|(_, l)| l.surfaces && is_lit(l, o))
                     .map(|(i, _)| i as u32)
                     .collect(),
             })
@@ -279,7 +279,10 @@ impl Scene {
             vertex_normals: soup.vertex_normals,
             objects,
             materials,
-            lights,
+            lights: Vec::new(),
+            shadows: Shadows::default(),
+            fog: None,
+            bounds: (Vec3::ZERO, Vec3::ZERO),
             camera: doc.camera.clone(),
             settings: doc.render.clone(),
             file,
@@ -297,10 +300,40 @@ impl Scene {
             scene.tri_normals = order.iter().map(|&i| soup.normals[i as usize]).collect();
             scene.bvh = Some(bvh);
         }
+        let bvh_build = build_start.elapsed();
+        scene.bounds = soup.triangles.iter().fold(
+            (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+            |(lo, hi), t| {
+                let (a, b, c) = (Vec3::from(t.v0), Vec3::from(t.v1), Vec3::from(t.v2));
+                (lo.min(a).min(b).min(c), hi.max(a).max(b).max(c))
+            },
+        );
+
+        // The shadow pass (before the lights, which reference its maps),
+        // then every light compiled with its blockers, textures (images
+        // loaded once, shared) and shadows.
+        let shadow_doc = Document {
+            lights: light_descs.clone(),
+            ..doc.clone()
+        };
+        scene.shadows = shadow_pass(&scene, &shadow_doc, &scene.file)?;
+        let images = ImageCache::new();
+        let resources = Resources::of(doc, &images, &scene.shadows.maps);
+        scene.lights = light_descs
+            .iter()
+            .map(|l| Light::compile_with(l, &resources))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|source| RenderError::Light {
+                file: scene.file.clone(),
+                source,
+            })?;
+        let names: Vec<String> = light_descs.iter().map(|l| l.name.clone()).collect();
+        scene.fog = SceneFog::from_document(doc, &names, &scene.file)?;
         scene.stats = SceneStats {
             triangles: soup.triangles.len(),
-            bvh_build: build_start.elapsed(),
+            bvh_build,
             geometry,
+            shadow_pass: scene.shadows.pass_time,
         };
         Ok(scene)
     }
@@ -320,6 +353,106 @@ impl Scene {
             })
         } else {
             None
+        }
+    }
+
+    /// [`Scene::intersect`] against only the objects marked in `mask`
+    /// (indexed by object; objects beyond its end are left out): a shadow
+    /// camera sees only what casts into its shadow.
+    #[inline]
+    #[must_use]
+    pub fn intersect_masked(
+        &self,
+        origin: Vec3,
+        direction: Vec3,
+        t_min: f32,
+        t_max: f32,
+        mask: &[bool],
+    ) -> Option<Hit> {
+        let bvh = self.bvh.as_ref()?;
+        let ray = Ray::new(origin.into(), direction.into(), t_min, t_max);
+        let mut hit = RayHit::none();
+        if bvh.ray_traverse(ray, &mut hit, |ray, id| {
+            if mask
+                .get(self.tri_object[id] as usize)
+                .copied()
+                .unwrap_or(false)
+            {
+                self.triangles[id].intersect(ray)
+            } else {
+                f32::INFINITY
+            }
+        }) {
+            Some(Hit {
+                t: hit.t,
+                triangle: hit.primitive_id,
+            })
+        } else {
+            None
+        }
+    }
+
+    /// Whether anything among the objects marked in `mask` lies on
+    /// `origin + t · direction`, t in (0, t_max) (`direction` unit): an
+    /// occlusion ray that stops at the first hit.
+    #[inline]
+    #[must_use]
+    pub fn occluded_masked(
+        &self,
+        origin: Vec3,
+        direction: Vec3,
+        t_max: f32,
+        mask: &[bool],
+    ) -> bool {
+        let Some(bvh) = self.bvh.as_ref() else {
+            return false;
+        };
+        let ray = Ray::new(origin.into(), direction.into(), 0.0, t_max);
+        !bvh.ray_traverse_miss(ray, |ray, id| {
+            if mask
+                .get(self.tri_object[id] as usize)
+                .copied()
+                .unwrap_or(false)
+            {
+                self.triangles[id].intersect(ray)
+            } else {
+                f32::INFINITY
+            }
+        })
+    }
+
+    /// The scene's shadows (maps and ray-traced shadow data).
+    #[must_use]
+    pub fn shadows(&self) -> &Shadows {
+        &self.shadows
+    }
+
+    /// The scene's fog, if it has any.
+    #[must_use]
+    pub fn fog(&self) -> Option<&SceneFog> {
+        self.fog.as_ref()
+    }
+
+    /// The distance along a ray from `origin` (unit `direction`) to where
+    /// it leaves the scene's bounding box (grown by 1 %), or 0 when it
+    /// misses it: how far fog is integrated for a ray that hits nothing.
+    #[must_use]
+    pub fn exit_distance(&self, origin: Vec3, direction: Vec3) -> f32 {
+        let (lo, hi) = self.bounds;
+        if !(lo.cmple(hi).all()) {
+            return 0.0;
+        }
+        let pad = (hi - lo) * 0.01 + Vec3::splat(1e-3);
+        let (lo, hi) = (lo - pad, hi + pad);
+        let inv = direction.recip();
+        let t0 = (lo - origin) * inv;
+        let t1 = (hi - origin) * inv;
+        let near = t0.min(t1).max_element().max(0.0);
+        let far = t0.max(t1).min_element();
+        if far > near && far.is_finite() {
+            far
+        } else {
+            0.0
         }
     }
 

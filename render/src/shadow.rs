@@ -1,0 +1,286 @@
+//! Shadows (section 2.3): the shadow pass that renders each referenced
+//! depth map once per frame from its own camera, with only the objects
+//! that cast into it, and the ray-traced alternative through the same
+//! controls.
+//!
+//! "With shadowmaps, the shadow trickery of Sec. 2.3 is straightforward:
+//! objects can be selectively included in shadowmaps; shadow directions can
+//! be cheated by adjusting the shadow camera before computing the map; and
+//! shadows can be shared by referencing the same shadowmap file in several
+//! lights." A `[[shadow]]` table is one volume of darkness: its camera (by
+//! default the frame of the first light that references it), the objects
+//! it includes, and how it is computed.
+
+use crate::error::RenderError;
+use crate::scene::Scene;
+use glam::Vec3;
+use lightrig::select::any_matches;
+use lightrig::{Document, Occluder, ShadowDesc, ShadowMethod, ShadowTarget};
+use rayon::prelude::*;
+use shadowmap::DepthMap;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// Which objects cast into a shadow: `casts_shadows` and the shadow's
+/// include/exclude globs over object names.
+#[must_use]
+pub fn casters(doc: &Document, shadow: &ShadowDesc) -> Vec<bool> {
+    doc.objects
+        .iter()
+        .map(|o| {
+            o.casts_shadows
+                && any_matches(&shadow.include, &o.name)
+                && !any_matches(&shadow.exclude, &o.name)
+        })
+        .collect()
+}
+
+/// The shadows of a scene, ready for the lights: one depth map per
+/// referenced map shadow (by index into `Document::shadows`), and the
+/// caster masks that ray-traced shadows use.
+#[derive(Default)]
+pub struct Shadows {
+    /// Depth maps by shadow index (`None` for ray-traced or unreferenced
+    /// shadows).
+    pub maps: Vec<Option<Arc<DepthMap>>>,
+    /// Per shadow, per object: whether it casts into the shadow.
+    pub casters: Vec<Vec<bool>>,
+    /// Per shadow: its method.
+    pub methods: Vec<ShadowMethod>,
+    /// Wall time of the shadow pass (map rendering and loading).
+    pub pass_time: Duration,
+}
+
+/// The shadow pass: for every `[[shadow]]` that some enabled light
+/// references, render its map from its camera (the first referencing
+/// light's window frame by default) with only its casters, in parallel
+/// over rows, through the scene's BVH; or read it from its `file`. Writes
+/// it to `save` when asked.
+///
+/// # Errors
+/// [`RenderError::Shadow`] naming the file and shadow when a camera is
+/// degenerate, a shapeless light's map has no camera, or a map file is
+/// missing, corrupt or of the wrong size.
+pub fn shadow_pass(scene: &Scene, doc: &Document, file: &str) -> Result<Shadows, RenderError> {
+    let start = Instant::now();
+    let err = |shadow: &str, what: String| RenderError::Shadow {
+        file: file.to_string(),
+        shadow: shadow.to_string(),
+        what,
+    };
+    let mut out = Shadows {
+        maps: vec![None; doc.shadows.len()],
+        casters: doc.shadows.iter().map(|s| casters(doc, s)).collect(),
+        methods: doc.shadows.iter().map(|s| s.method.clone()).collect(),
+        pass_time: Duration::ZERO,
+    };
+    for (index, shadow) in doc.shadows.iter().enumerate() {
+        let ShadowMethod::Map {
+            resolution,
+            file: map_file,
+            save,
+            ..
+        } = &shadow.method
+        else {
+            continue;
+        };
+        let Some(first) = doc
+            .lights
+            .iter()
+            .find(|l| l.enabled && l.shadows.iter().any(|s| s == &shadow.name))
+        else {
+            continue;
+        };
+        if let Some(path) = map_file {
+            let map = DepthMap::read_exr_sized(path, *resolution, *resolution)
+                .or_else(|e| match e.kind() {
+                    shadowmap::ErrorKind::SizeMismatch { .. } => DepthMap::read_exr(path),
+                    _ => Err(e),
+                })
+                .map_err(|e| err(&shadow.name, format!("`file`: {e}")))?;
+            out.maps[index] = Some(Arc::new(map));
+            continue;
+        }
+        if first.params.shape.is_none() && shadow.camera.is_none() {
+            return Err(err(
+                &shadow.name,
+                format!(
+                    "light `{}` has no shape, so a single map cannot see all of its space: \
+                     give the shadow a camera (`from`, `to`, `width`, `height`) or use \
+                     method = \"raytraced\"",
+                    first.name
+                ),
+            ));
+        }
+        let window = lightrig::window_frame(first).map_err(|e| err(&shadow.name, e.to_string()))?;
+        let frame = lightrig::shadow_camera(shadow, &window).map_err(|e| err(&shadow.name, e))?;
+        let map = render_map(scene, frame, *resolution, &out.casters[index])
+            .map_err(|e| err(&shadow.name, e.to_string()))?;
+        if let Some(path) = save {
+            map.write_exr(path)
+                .map_err(|e| err(&shadow.name, format!("`save`: {e}")))?;
+        }
+        out.maps[index] = Some(Arc::new(map));
+    }
+    out.pass_time = start.elapsed();
+    Ok(out)
+}
+
+/// Renders a `size` × `size` depth map from `frame` with only the objects
+/// marked in `casters`, rows in parallel. Parallel frames see occluders
+/// behind their origin too (rays start 1e4 units back).
+///
+/// # Errors
+/// The shadowmap crate's error for an absurd size.
+pub fn render_map(
+    scene: &Scene,
+    frame: projector::Frame,
+    size: u32,
+    casters: &[bool],
+) -> Result<DepthMap, shadowmap::Error> {
+    if size == 0 || size > shadowmap::MAX_SIZE {
+        // Let the crate report the size in its own words.
+        return DepthMap::new(frame, size, size, Vec::new());
+    }
+    let parallel = frame.projection() == projector::Projection::Parallel;
+    let rows: Vec<Vec<f32>> = (0..size)
+        .into_par_iter()
+        .map(|y| {
+            (0..size)
+                .map(|x| {
+                    let (origin, dir) = if parallel {
+                        DepthMap::pixel_ray_from_depth(&frame, size, size, x, y, -1e4)
+                    } else {
+                        DepthMap::pixel_ray(&frame, size, size, x, y)
+                    };
+                    let len = dir.length();
+                    if !(len > 0.0 && len.is_finite()) {
+                        return f32::INFINITY;
+                    }
+                    let unit = dir / len;
+                    match scene.intersect_masked(origin, unit, 0.0, f32::INFINITY, casters) {
+                        Some(hit) => shadowmap::depth_from_hit(&frame, origin + unit * hit.t),
+                        None => f32::INFINITY,
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    DepthMap::new(frame, size, size, rows.concat())
+}
+
+/// Ray-traced shadows through the scene's BVH: the [`Occluder`] the
+/// renderer hands to the lights.
+pub struct SceneOccluder<'a> {
+    scene: &'a Scene,
+    shadows: &'a Shadows,
+    /// Decorrelates the soft-shadow pattern between shading points
+    /// (deterministic: derived from the point itself).
+    salt: u32,
+}
+
+impl<'a> SceneOccluder<'a> {
+    /// An occluder over `scene` for `shadows`.
+    #[must_use]
+    pub fn new(scene: &'a Scene, shadows: &'a Shadows) -> Self {
+        Self {
+            scene,
+            shadows,
+            salt: 0,
+        }
+    }
+
+    /// The same occluder with another soft-shadow pattern seed.
+    #[must_use]
+    pub fn with_salt(mut self, salt: u32) -> Self {
+        self.salt = salt;
+        self
+    }
+
+    fn blocked(&self, from: Vec3, to: Target, casters: &[bool], bias: f32) -> bool {
+        let (dir, dist) = match to {
+            Target::Point(o) => {
+                let d = o - from;
+                let len = d.length();
+                if len.is_nan() || len <= bias {
+                    return false;
+                }
+                (d / len, len - bias)
+            }
+            Target::Direction(d) => (-d, f32::INFINITY),
+        };
+        self.scene
+            .occluded_masked(from + dir * bias, dir, dist, casters)
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Target {
+    Point(Vec3),
+    Direction(Vec3),
+}
+
+impl Occluder for SceneOccluder<'_> {
+    fn visibility(&self, shadow: usize, p: Vec3, target: ShadowTarget) -> f32 {
+        let Some(ShadowMethod::Raytraced {
+            soft_radius,
+            samples,
+            bias,
+        }) = self.shadows.methods.get(shadow)
+        else {
+            return 1.0;
+        };
+        let casters = &self.shadows.casters[shadow];
+        let target = match target {
+            ShadowTarget::Point(o) => Target::Point(o),
+            ShadowTarget::Direction(d) => Target::Direction(d),
+        };
+        if *soft_radius <= 0.0 || *samples <= 1 {
+            return if self.blocked(p, target, casters, *bias) {
+                0.0
+            } else {
+                1.0
+            };
+        }
+        // An area around the shadow origin: a disk of `soft_radius`
+        // perpendicular to the direction toward it (for a direction, the
+        // ray directions are spread by the angle it subtends at unit
+        // distance). A fixed, point-seeded pattern keeps renders
+        // deterministic.
+        let axis = match target {
+            Target::Point(o) => (o - p).normalize_or_zero(),
+            Target::Direction(d) => -d,
+        };
+        if axis == Vec3::ZERO {
+            return 1.0;
+        }
+        let (u, v) = axis.any_orthonormal_pair();
+        let seed = hash3(p) ^ self.salt;
+        let n = *samples;
+        let mut lit = 0u32;
+        for i in 0..n {
+            let (a, b) = crate::sample::cmj(i, n, seed);
+            let r = soft_radius * a.sqrt();
+            let phi = std::f32::consts::TAU * b;
+            let offset = (u * phi.cos() + v * phi.sin()) * r;
+            let t = match target {
+                Target::Point(o) => Target::Point(o + offset),
+                Target::Direction(d) => Target::Direction((d - offset).normalize_or_zero()),
+            };
+            if !self.blocked(p, t, casters, *bias) {
+                lit += 1;
+            }
+        }
+        lit as f32 / n as f32
+    }
+}
+
+/// A hash of a point's bits, for per-point sample patterns.
+fn hash3(p: Vec3) -> u32 {
+    let mut h = 0x811c_9dc5u32;
+    for c in [p.x, p.y, p.z] {
+        h = (h ^ c.to_bits()).wrapping_mul(0x0100_0193);
+        h ^= h >> 15;
+    }
+    h
+}

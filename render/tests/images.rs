@@ -803,6 +803,10 @@ mod shipped_example {
             (from_file.render.width, from_file.render.height),
             (640, 480)
         );
+        // base.rig adds fog; the in-code scene compares surfaces, fog off
+        // (DECISIONS.md: surface tests compare with fog off).
+        assert!(from_file.fog.is_some());
+        from_file.fog = None;
         from_file.render.width = 64;
         from_file.render.height = 48;
         from_file.render.spp = 2;

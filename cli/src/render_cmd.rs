@@ -1,7 +1,7 @@
 //! `lightrig render`: read a `.rig` scene, render it, write the EXR (and
 //! optionally a PNG), print a one-line summary.
 
-use miette::{miette, LabeledSpan, NamedSource};
+use miette::miette;
 use render::{RenderOptions, Window};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -80,35 +80,10 @@ fn parse_crop(s: &str) -> Result<Window, String> {
     }
 }
 
-/// Turns a `.rig` reader error into a diagnostic that shows the source
-/// with the offending key underlined.
-fn rig_diagnostic(err: lightrig::rig::Error) -> miette::Report {
-    let name = err
-        .file()
-        .map(|p| p.display().to_string())
-        .unwrap_or_else(|| "<string>".into());
-    let Some(span) = err.span() else {
-        // No source to show (the file could not be read): the message alone.
-        return miette!("{err}");
-    };
-    let key = err.key();
-    let heading = if key.is_empty() {
-        format!("{name}: {}", err.message())
-    } else {
-        format!("{name}: {key}: {}", err.message())
-    };
-    let label = LabeledSpan::new_primary_with_span(Some(err.kind().describe().to_string()), span);
-    let report = match err.help() {
-        Some(help) => miette!(labels = vec![label], help = help.to_string(), "{heading}"),
-        None => miette!(labels = vec![label], "{heading}"),
-    };
-    report.with_source_code(NamedSource::new(name, err.source_text().to_string()))
-}
-
 /// Runs the render.
 pub fn run(args: RenderArgs) -> miette::Result<()> {
     let wall = Instant::now();
-    let mut doc = lightrig::rig::load(&args.scene).map_err(rig_diagnostic)?;
+    let mut doc = lightrig::rig::load(&args.scene).map_err(crate::diagnostic::rig_report)?;
     if let Some(w) = args.width {
         doc.render.width = w;
     }
@@ -257,8 +232,13 @@ mod tests {
 
         let bad = dir.path().join("bad.rig");
         std::fs::write(&bad, "[render]\nwidht = 3\n").unwrap();
-        let e = format!("{:?}", run(args(bad, exr.clone())).unwrap_err());
-        assert!(e.contains("widht") || e.contains("width"), "{e}");
+        let report = run(args(bad, exr.clone())).unwrap_err();
+        // A diagnostic pointing at the key in the source.
+        let labels: Vec<_> = report.labels().expect("a labelled span").collect();
+        assert_eq!(labels.len(), 1);
+        assert!(report.source_code().is_some());
+        let e = format!("{report:?}");
+        assert!(e.contains("widht"), "{e}");
 
         assert_eq!(std::fs::read(&exr).unwrap(), b"old");
     }

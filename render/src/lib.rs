@@ -5,14 +5,18 @@
 //! every light selected for the object (Barzel 1997, section 2.1 for the
 //! selection, 2.7 for the effect scales and the ultraviolet channel), and
 //! writes a multi-layer OpenEXR (the beauty plus one layer per light, so a
-//! compositor can rebalance the lights) and an sRGB PNG.
+//! compositor can rebalance the lights) and an sRGB PNG. Before the tiles,
+//! the [`shadow`] pass renders every referenced depth map from its own
+//! camera; during them, [`fogpass`] adds each fog-enabled light's scattering
+//! along the camera ray to that light's layer.
 //!
 //! The key design decision is that **every term of the shading belongs to
 //! exactly one light**: a light's ambient, diffuse and specular share and the
 //! fluorescence its ultraviolet causes all go to that light's layer, so the
 //! beauty is the sum of the light layers (plus the background), and
 //! excluding a light from an object leaves that object exactly as if the
-//! light did not exist. The second is **determinism**: a pixel's samples are
+//! light did not exist (fog aside: a light's fog lies along the ray, in front
+//! of every object). The second is **determinism**: a pixel's samples are
 //! drawn from a pattern seeded by its coordinates, so the image is the same
 //! at any thread count and a crop renders the same pixels as the full frame.
 //!
@@ -27,8 +31,9 @@
 //!   (infinite on a miss), `N` the world-space normal face-forwarded to the
 //!   camera, `id` the object's index in the document (−1 on a miss),
 //!   `ultraviolet` the incident ultraviolet.
-//! - Shadows are not traced yet (a later issue): every selected light
-//!   reaches every point its shape admits.
+//! - Shadows and fog belong to the light like everything else: a light's
+//!   layer is its surface light, shadowed, plus its fog; the EXR's `fog.*`
+//!   layer is the fog alone, for compositing, and is not added again.
 //!
 //! # Example
 //! ```

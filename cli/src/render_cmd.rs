@@ -117,15 +117,22 @@ pub fn run(args: RenderArgs) -> miette::Result<()> {
         } else {
             format!(" (crop {},{},{},{})", w.x0, w.y0, w.x1, w.y1)
         };
+        // Render time as DECISIONS.md counts it: the shadow-map pass plus
+        // the tiles (first ray to last pixel), without file writing.
+        let shadows = if s.shadow_pass.is_zero() {
+            String::new()
+        } else {
+            format!(" (shadow pass {:.3} s)", s.shadow_pass.as_secs_f64())
+        };
         eprintln!(
-            "{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s on {} threads, {:.2} M camera rays/s, writing {:.3} s, total {:.3} s -> {}",
+            "{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s{shadows} on {} threads, {:.2} M camera rays/s, writing {:.3} s, total {:.3} s -> {}",
             frame.width,
             frame.height,
             r.spp,
             frame.lights.len(),
             s.triangles,
             s.bvh_build.as_secs_f64() * 1e3,
-            r.time.as_secs_f64(),
+            (r.time + s.shadow_pass).as_secs_f64(),
             r.threads,
             r.rays_per_second() / 1e6,
             writing.as_secs_f64(),

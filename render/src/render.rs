@@ -2,7 +2,7 @@
 
 use crate::camera::Camera;
 use crate::error::RenderError;
-use crate::sample::{cmj, pixel_seed, Filter};
+use crate::sample::{pixel_seed, Filter, Pattern};
 use crate::scene::Scene;
 use crate::shadow::SceneOccluder;
 use glam::Vec3;
@@ -377,13 +377,19 @@ impl Context<'_> {
         // The sample nearest the centre supplies depth, normal and id.
         let mut nearest = f32::INFINITY;
         let (mut depth, mut normal, mut id) = (f32::INFINITY, Vec3::ZERO, -1.0f32);
+        let pattern = Pattern::new(self.spp, seed);
+        let fog_pattern = self
+            .scene
+            .fog()
+            .map(|_| Pattern::new(self.spp, seed ^ 0x5bd1_e995));
         for s in 0..self.spp {
-            let (u, v) = cmj(s, self.spp, seed);
+            let (u, v) = pattern.sample(s);
             let (dx, dy) = ((2.0 * u - 1.0) * r, (2.0 * v - 1.0) * r);
             let w = self.filter.weight(dx, dy);
             // The fog march's offset: a second, decorrelated stratified
-            // coordinate of the same deterministic pattern.
-            let jitter = cmj(s, self.spp, seed ^ 0x5bd1_e995).0;
+            // coordinate of the same deterministic pattern (only drawn when
+            // there is fog to march).
+            let jitter = fog_pattern.as_ref().map_or(0.0, |p| p.sample(s).0);
             let (sample, fog) = self.trace(cx + dx, cy + dy, jitter, shares);
             let d2 = dx * dx + dy * dy;
             fog_sum += w * fog;

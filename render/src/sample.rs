@@ -23,28 +23,95 @@ pub fn pixel_seed(x: u32, y: u32) -> u32 {
     (z ^ (z >> 32)) as u32
 }
 
-/// Sample `s` of `n` (0 <= s < n) of the pattern `seed`, in `[0, 1)^2`.
+/// Sample `s` of `n` (0 <= s < n) of the pattern `seed`, in `[0, 1)^2`:
+/// `Pattern::new(n, seed).sample(s)` (see [`Pattern`]).
 #[inline]
 #[must_use]
 pub fn cmj(s: u32, n: u32, seed: u32) -> (f32, f32) {
-    let m = (n as f32).sqrt() as u32;
-    let m = m.max(1);
-    let rows = n.div_ceil(m);
-    let s = permute(s, n, seed.wrapping_mul(0x51633e2d));
-    let sx = permute(s % m, m, seed.wrapping_mul(0x68bc21eb));
-    let sy = permute(s / m, rows, seed.wrapping_mul(0x02e5be93));
-    let jx = randfloat(s, seed.wrapping_mul(0x967a889b));
-    let jy = randfloat(s, seed.wrapping_mul(0x368cc8b7));
-    let x = (sx as f32 + (sy as f32 + jx) / rows as f32) / m as f32;
-    let y = (s as f32 + jy) / n as f32;
-    (x.min(ONE_MINUS), y.min(ONE_MINUS))
+    Pattern::new(n, seed).sample(s)
 }
+
+/// Most cells per row or column of a [`Pattern`]: m = ⌊√n⌋ <= 64 and
+/// ⌈n / m⌉ <= m + 2 for n <= [`crate::MAX_SPP`] = 4096.
+const MAX_CELLS: usize = 66;
+
+/// One pixel's pattern of `n` correlated multi-jittered samples.
+///
+/// Kensler's construction without its first step, the hashed shuffle of
+/// the sample index: that shuffle only reorders the samples (for renderers
+/// that use a prefix of them), and every user here takes all `n`, so
+/// skipping it keeps every stratification property. The column and row
+/// permutations depend only on `s mod m` and `s div m`, so they are hashed
+/// once per pixel here rather than once per sample; each sample then costs
+/// two hashed jitters.
+#[derive(Clone, Debug)]
+pub struct Pattern {
+    n: u32,
+    m: u32,
+    rows: u32,
+    seed: u32,
+    columns: [u8; MAX_CELLS],
+    row_offsets: [u8; MAX_CELLS],
+}
+
+impl Pattern {
+    /// The pattern of `n` samples (1..=4096; larger counts are clamped)
+    /// chosen by `seed`.
+    #[must_use]
+    pub fn new(n: u32, seed: u32) -> Self {
+        let n = n.clamp(1, crate::MAX_SPP);
+        let m = ((n as f32).sqrt() as u32).clamp(1, 64);
+        let rows = n.div_ceil(m);
+        let mut columns = [0u8; MAX_CELLS];
+        let mut row_offsets = [0u8; MAX_CELLS];
+        let (px, py) = (seed.wrapping_mul(0x68bc21eb), seed.wrapping_mul(0x02e5be93));
+        for (i, c) in columns.iter_mut().enumerate().take(m as usize) {
+            *c = permute(i as u32, m, px) as u8;
+        }
+        for (i, r) in row_offsets.iter_mut().enumerate().take(rows as usize) {
+            *r = permute(i as u32, rows, py) as u8;
+        }
+        Self {
+            n,
+            m,
+            rows,
+            seed,
+            columns,
+            row_offsets,
+        }
+    }
+
+    /// Sample `s` (0 <= s < n), in `[0, 1)^2`: column `perm(s mod m)`, and
+    /// within it the sub-column of the row's permuted index, jittered; the
+    /// y stratum of height 1/n is `s` itself, jittered.
+    #[inline]
+    #[must_use]
+    pub fn sample(&self, s: u32) -> (f32, f32) {
+        let sx = u32::from(self.columns[(s % self.m) as usize]);
+        let sy = u32::from(self.row_offsets[(s / self.m) as usize % MAX_CELLS]);
+        // Jitters in [0, 0.999): with up to 4096 strata per axis, f32
+        // rounding of a jitter just below 1 would otherwise push a sample
+        // into the next stratum.
+        let jx = JITTER_SPAN * randfloat(s, self.seed.wrapping_mul(0x967a889b));
+        let jy = JITTER_SPAN * randfloat(s, self.seed.wrapping_mul(0x368cc8b7));
+        let x = (sx as f32 + (sy as f32 + jx) / self.rows as f32) / self.m as f32;
+        let y = (s as f32 + jy) / self.n as f32;
+        (x.min(ONE_MINUS), y.min(ONE_MINUS))
+    }
+}
+
+/// How much of its stratum a sample's jitter spans (see [`Pattern::sample`]).
+const JITTER_SPAN: f32 = 0.999;
 
 /// The largest f32 below 1.
 const ONE_MINUS: f32 = 1.0 - f32::EPSILON / 2.0;
 
 /// Kensler's hashed permutation of `0..l`: element `i` under permutation `p`.
+#[inline]
 fn permute(mut i: u32, l: u32, p: u32) -> u32 {
+    if l <= 1 {
+        return 0;
+    }
     let mut w = l.wrapping_sub(1);
     w |= w >> 1;
     w |= w >> 2;
@@ -78,6 +145,7 @@ fn permute(mut i: u32, l: u32, p: u32) -> u32 {
 }
 
 /// Kensler's hashed float in `[0, 1)`.
+#[inline]
 fn randfloat(mut i: u32, p: u32) -> f32 {
     i ^= p;
     i ^= i >> 17;
@@ -149,7 +217,7 @@ mod tests {
 
     #[test]
     fn cmj_is_stratified_in_each_axis_and_in_the_grid() {
-        for n in [1u32, 2, 3, 4, 5, 7, 9, 16, 17, 64] {
+        for n in [1u32, 2, 3, 4, 5, 7, 9, 16, 17, 64, 99, 4095, 4096] {
             for seed in [0u32, 1, 12345, pixel_seed(3, 7)] {
                 let pts: Vec<(f32, f32)> = (0..n).map(|s| cmj(s, n, seed)).collect();
                 // Every y-stratum of height 1/n holds exactly one sample.

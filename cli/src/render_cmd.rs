@@ -119,7 +119,7 @@ pub fn run(args: RenderArgs) -> miette::Result<()> {
         };
         // Render time as DECISIONS.md counts it: the shadow-map pass plus
         // the tiles (first ray to last pixel), without file writing.
-        let shadows = if s.shadow_pass.is_zero() {
+        let shadows = if s.shadow_pass < std::time::Duration::from_micros(500) {
             String::new()
         } else {
             format!(" (shadow pass {:.3} s)", s.shadow_pass.as_secs_f64())

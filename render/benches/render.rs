@@ -1,6 +1,13 @@
-//! BVH build and camera rays per second on the Fig. 2 scene.
+//! The renderer's hot paths on the Fig. 2 scene of primitives (no fog, no
+//! shadows): building the scene and its BVH, closest-hit camera rays alone
+//! (one thread, the BVH's speed), and whole renders at a small size (every
+//! core: sampling, shading under three lights, AOVs).
+//!
+//! ```text
+//! cargo bench -p render --bench render
+//! ```
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::hint::black_box;
 
 #[path = "../tests/common/fig02.rs"]
@@ -13,20 +20,48 @@ fn bvh_build(c: &mut Criterion) {
     });
 }
 
-fn camera_rays(c: &mut Criterion) {
-    let scene = render::Scene::from_document(&fig02::fig02(160, 120, 1)).unwrap();
+fn primary_rays(c: &mut Criterion) {
+    let (w, h) = (320u32, 240u32);
+    let scene = render::Scene::from_document(&fig02::fig02(w, h, 1)).unwrap();
+    let camera = render::Camera::new(scene.camera(), w, h).unwrap();
+    let rays: Vec<_> = (0..h)
+        .flat_map(|y| (0..w).map(move |x| (x, y)))
+        .map(|(x, y)| camera.ray(x as f32 + 0.5, y as f32 + 0.5))
+        .collect();
+    let mut group = c.benchmark_group("fig02 camera rays, closest hit, 1 thread");
+    group.throughput(Throughput::Elements(rays.len() as u64));
+    group.bench_function("Scene::intersect 320x240", |b| {
+        b.iter(|| {
+            let mut hits = 0u32;
+            for r in &rays {
+                hits += u32::from(
+                    scene
+                        .intersect(r.origin, r.direction, 0.0, f32::INFINITY)
+                        .is_some(),
+                );
+            }
+            black_box(hits)
+        })
+    });
+    group.finish();
+}
+
+fn renders(c: &mut Criterion) {
     let options = render::RenderOptions {
         threads: 0,
         crop: None,
         progress: false,
     };
-    let mut group = c.benchmark_group("fig02 160x120 1spp");
-    group.throughput(criterion::Throughput::Elements(160 * 120));
-    group.bench_function("render (camera rays)", |b| {
-        b.iter(|| black_box(render::render(&scene, &options).unwrap()))
-    });
+    let mut group = c.benchmark_group("fig02 render, all cores");
+    for (w, h, spp) in [(160u32, 120u32, 1u32), (320, 240, 4)] {
+        let scene = render::Scene::from_document(&fig02::fig02(w, h, spp)).unwrap();
+        group.throughput(Throughput::Elements(u64::from(w * h * spp)));
+        group.bench_function(format!("{w}x{h} {spp} spp (camera rays)"), |b| {
+            b.iter(|| black_box(render::render(&scene, &options).unwrap()))
+        });
+    }
     group.finish();
 }
 
-criterion_group!(benches, bvh_build, camera_rays);
+criterion_group!(benches, bvh_build, primary_rays, renders);
 criterion_main!(benches);

@@ -1,15 +1,35 @@
 //! `lightrig render`: read a `.rig` scene, render it, write the EXR (and
 //! optionally a PNG), print a one-line summary.
 
+use lightrig::anim::{frame_path, has_frame_pattern};
+use lightrig::FrameRange;
 use miette::miette;
 use render::{RenderOptions, Window};
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Arguments of `lightrig render`. Values given here override the scene's
 /// `[render]` table.
 #[derive(clap::Args, Debug)]
+#[command(after_help = "\
+Frames:
+  A scene with keyed values renders the frames of its `[render] frames`
+  (else frame 1); --frame or --frames override that. Each frame is read
+  and rendered on its own, with nothing carried from one to the next, so
+  a farm may split a shot into any frame ranges (and --crop splits a frame).
+  Several frames need a frame number in the output names: each run of `#`
+  is the frame zero-padded to the run's length (out.####.exr at frame 7 is
+  out.0007.exr); `%d` and `%04d` work too.
+
+Examples:
+  lightrig render examples/fig02.rig -o fig02.exr --png fig02.png
+  lightrig render shot.rig -o shot.exr --frame 12
+  lightrig render shot.rig -o shot.####.exr --png shot.####.png --frames 1-48
+  lightrig render shot.rig -o shot.%04d.exr --frames 1-48:4    # 1, 5, ..., 45
+  lightrig render shot.rig -o shot.####.exr                     # [render] frames
+  lightrig render shot.rig -o tile.exr --crop 0,0,320,180 --frame 7
+")]
 pub struct RenderArgs {
     /// The .rig scene to render (mesh paths in it are relative to its folder).
     #[arg(value_name = "SCENE.rig")]
@@ -18,14 +38,33 @@ pub struct RenderArgs {
     /// The multi-layer OpenEXR to write: the beauty as R G B A, one layer
     /// per light (`key.R key.G key.B`, ...), Z, N.X N.Y N.Z, id and
     /// ultraviolet. Written to a temporary file and renamed, so a failed
-    /// render leaves an earlier file intact.
+    /// render leaves an earlier file intact. A frame-number pattern
+    /// (`out.####.exr`, `out.%04d.exr`) is replaced by each frame; it is
+    /// required when several frames are rendered.
     #[arg(short, long, value_name = "OUT.exr")]
     pub output: PathBuf,
 
     /// Also write an 8-bit sRGB PNG of the beauty (of the crop alone with
-    /// --crop). [default: no PNG]
+    /// --crop); a frame-number pattern as for --output. [default: no PNG]
     #[arg(long, value_name = "OUT.png")]
     pub png: Option<PathBuf>,
+
+    /// Render only frame N (a whole number, may be negative), overriding
+    /// the scene's `[render] frames`.
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        conflicts_with = "frames"
+    )]
+    pub frame: Option<i64>,
+
+    /// Render the frames START-END (inclusive) or every STEP-th of them,
+    /// START-END:STEP (`1-48:4` is 1, 5, ..., 45), overriding the scene's
+    /// `[render] frames`. [default: the scene's `[render] frames`, else
+    /// frame 1]
+    #[arg(long, value_name = "START-END[:STEP]", allow_hyphen_values = true, value_parser = parse_frames)]
+    pub frames: Option<FrameRange>,
 
     /// Image width in pixels, 1 to 16384. [default: the scene's
     /// `[render] width`, else 640]
@@ -42,7 +81,7 @@ pub struct RenderArgs {
     #[arg(long, value_name = "N")]
     pub spp: Option<u32>,
 
-    /// Render threads; 0 means one per core. The image is the same at any
+    /// Render threads, at most 1024; 0 means one per core. The image is the same at any
     /// thread count.
     #[arg(long, value_name = "N", default_value_t = 0)]
     pub threads: usize,
@@ -58,6 +97,11 @@ pub struct RenderArgs {
     /// when stderr is not a terminal.)
     #[arg(short, long)]
     pub quiet: bool,
+}
+
+/// Parses a frame range, `START-END[:STEP]` or `N`.
+fn parse_frames(s: &str) -> Result<FrameRange, String> {
+    FrameRange::parse(s).map_err(|e| e.message().to_string())
 }
 
 /// Parses `X0,Y0,X1,Y1`.
@@ -80,10 +124,74 @@ fn parse_crop(s: &str) -> Result<Window, String> {
     }
 }
 
-/// Runs the render.
+/// Runs the render: every frame asked for, each on its own.
 pub fn run(args: RenderArgs) -> miette::Result<()> {
+    let sequence =
+        lightrig::rig::Sequence::load(&args.scene).map_err(crate::diagnostic::rig_report)?;
+    let range = match (args.frame, args.frames) {
+        (Some(f), _) => {
+            Some(FrameRange::single(f).map_err(|e| miette!("--frame: {}", e.message()))?)
+        }
+        (None, Some(r)) => Some(r),
+        (None, None) => sequence.frames(),
+    };
+    let frames: Vec<i64> = match range {
+        Some(r) => r.iter().collect(),
+        None => vec![lightrig::rig::DEFAULT_FRAME as i64],
+    };
+    if frames.len() > 1 {
+        for (flag, path) in [("-o", Some(&args.output)), ("--png", args.png.as_ref())] {
+            if let Some(path) = path.filter(|p| !has_frame_pattern(p)) {
+                return Err(miette!(
+                    help = format!(
+                        "add `####` (or `%04d`) where the frame number goes, e.g. `{}`",
+                        with_pattern(path).display()
+                    ),
+                    "{} frames ({}) would all be written to `{}` ({flag})",
+                    frames.len(),
+                    range.map_or_else(String::new, |r| r.to_string()),
+                    path.display(),
+                ));
+            }
+        }
+    }
+    // A frame-numbered summary whenever the shot is animated or a frame was
+    // chosen; the plain one for a still.
+    let numbered = range.is_some();
+    for (i, &frame) in frames.iter().enumerate() {
+        let label = numbered.then(|| format!("frame {frame} ({}/{}): ", i + 1, frames.len()));
+        render_frame(&args, &sequence, frame, label.as_deref().unwrap_or(""))?;
+    }
+    Ok(())
+}
+
+/// `path` with `.####` before its extension: the name suggested when a
+/// sequence needs a pattern.
+fn with_pattern(path: &Path) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    let name = match path.extension() {
+        Some(ext) => format!("{stem}.####.{}", ext.to_string_lossy()),
+        None => format!("{stem}.####"),
+    };
+    path.with_file_name(name)
+}
+
+/// Reads, renders and writes one frame, independently of any other: the
+/// document of that frame, the scene built from it, the files named for it.
+fn render_frame(
+    args: &RenderArgs,
+    sequence: &lightrig::rig::Sequence,
+    frame_number: i64,
+    label: &str,
+) -> miette::Result<()> {
     let wall = Instant::now();
-    let mut doc = lightrig::rig::load(&args.scene).map_err(crate::diagnostic::rig_report)?;
+    // Frames of a range are within ±2^24: exact as f32.
+    let mut doc = sequence
+        .document(frame_number as f32)
+        .map_err(crate::diagnostic::rig_report)?;
+    let output = frame_path(&args.output, frame_number);
     if let Some(w) = args.width {
         doc.render.width = w;
     }
@@ -102,9 +210,9 @@ pub fn run(args: RenderArgs) -> miette::Result<()> {
     };
     let frame = render::render(&scene, &options).map_err(|e| miette!("{e}"))?;
     let writing = Instant::now();
-    render::write_exr(&frame, &args.output).map_err(|e| miette!("{e}"))?;
+    render::write_exr(&frame, &output).map_err(|e| miette!("{e}"))?;
     if let Some(png) = &args.png {
-        render::write_png(&frame, png).map_err(|e| miette!("{e}"))?;
+        render::write_png(&frame, &frame_path(png, frame_number)).map_err(|e| miette!("{e}"))?;
     }
     let writing = writing.elapsed();
 
@@ -125,7 +233,7 @@ pub fn run(args: RenderArgs) -> miette::Result<()> {
             format!(" (shadow pass {:.3} s)", s.shadow_pass.as_secs_f64())
         };
         eprintln!(
-            "{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s{shadows} on {} threads, {:.2} M camera rays/s, writing {:.3} s, total {:.3} s -> {}",
+            "{label}{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s{shadows} on {} threads, {:.2} M camera rays/s, writing {:.3} s, total {:.3} s -> {}",
             frame.width,
             frame.height,
             r.spp,
@@ -137,7 +245,7 @@ pub fn run(args: RenderArgs) -> miette::Result<()> {
             r.rays_per_second() / 1e6,
             writing.as_secs_f64(),
             wall.elapsed().as_secs_f64(),
-            args.output.display(),
+            output.display(),
         );
     }
     Ok(())
@@ -163,6 +271,8 @@ mod tests {
             threads: 1,
             crop: None,
             quiet: true,
+            frame: None,
+            frames: None,
         }
     }
 

@@ -94,5 +94,7 @@ pub mod shadow;
 pub use camera::Camera;
 pub use error::{RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
 pub use output::{write_exr, write_png};
-pub use render::{render, Frame, LightLayer, RenderOptions, RenderStats, Window, TILE};
+pub use render::{
+    render, Frame, LightLayer, RenderOptions, RenderStats, Window, MAX_THREADS, TILE,
+};
 pub use scene::{Scene, SceneStats};

@@ -9,6 +9,9 @@ use glam::Vec3;
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
 
+/// Most worker threads a render accepts ([`RenderOptions::threads`]).
+pub const MAX_THREADS: usize = 1024;
+
 /// Tile side in pixels: tiles are the unit of parallel work and of progress.
 pub const TILE: u32 = 32;
 
@@ -49,8 +52,8 @@ impl Window {
 /// How to run a render (what the scene file does not say).
 #[derive(Clone, Debug, Default)]
 pub struct RenderOptions {
-    /// Worker threads; 0 means rayon's global pool (one thread per core,
-    /// or `RAYON_NUM_THREADS`).
+    /// Worker threads, at most [`MAX_THREADS`]; 0 means rayon's global
+    /// pool (one thread per core, or `RAYON_NUM_THREADS`).
     pub threads: usize,
     /// Render only this window of the full image (`--crop`); `None`, the
     /// whole image.
@@ -208,6 +211,12 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
     // (one thread per core, already running) for 0.
     let pool = match options.threads {
         0 => None,
+        n if n > MAX_THREADS => {
+            return Err(RenderError::Threads {
+                threads: n,
+                message: format!("at most {MAX_THREADS}"),
+            })
+        }
         n => Some(
             rayon::ThreadPoolBuilder::new()
                 .num_threads(n)

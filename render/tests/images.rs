@@ -529,6 +529,13 @@ mod determinism {
     }
 
     #[test]
+    fn absurd_thread_counts_are_errors() {
+        let scene = Scene::from_document(&fig02(8, 8, 1)).unwrap();
+        let err = render(&scene, &opts(render::MAX_THREADS + 1)).unwrap_err();
+        assert!(matches!(err, render::RenderError::Threads { .. }), "{err}");
+    }
+
+    #[test]
     fn bad_crops_are_errors() {
         let scene = Scene::from_document(&fig02(32, 24, 1)).unwrap();
         for crop in [

@@ -658,7 +658,7 @@ pub struct ShadowDesc {
     pub name: String,
     /// Map or ray traced.
     pub method: ShadowMethod,
-    /// The shadow camera; `None` = the frame of the first light that
+    /// The shadow camera; `None` = the frame of the first light with a shape that
     /// references the shadow (moving it is how shadows are cheated).
     pub camera: Option<FrameDesc>,
     /// How much light the shadow stops, in [0, 1]. Default 1.

@@ -52,8 +52,8 @@ pub struct Shadows {
 }
 
 /// The shadow pass: for every `[[shadow]]` that some enabled light
-/// references, render its map from its camera (the first referencing
-/// light's window frame by default) with only its casters, in parallel
+/// references, render its map from its camera (by default the window frame
+/// of the first referencing light that has a shape) with only its casters, in parallel
 /// over rows, through the scene's BVH; or read it from its `file`. Writes
 /// it to `save` when asked.
 ///
@@ -84,10 +84,18 @@ pub fn shadow_pass(scene: &Scene, doc: &Document, file: &str) -> Result<Shadows,
         else {
             continue;
         };
-        let Some(first) = doc
-            .lights
-            .iter()
-            .find(|l| l.enabled && l.shadows.iter().any(|s| s == &shadow.name))
+        // The default camera is the frame of the first light that
+        // references the shadow, preferring one with a shape (a shapeless
+        // light has no window a map could cover): fills that share a key's
+        // shadow do not take it over by coming first in the file.
+        let referencing = || {
+            doc.lights
+                .iter()
+                .filter(|l| l.enabled && l.shadows.iter().any(|s| s == &shadow.name))
+        };
+        let Some(first) = referencing()
+            .find(|l| l.params.shape.is_some())
+            .or_else(|| referencing().next())
         else {
             continue;
         };

@@ -1390,3 +1390,24 @@ fn a_fog_only_light_leaves_surfaces_untouched() {
         "as a surface light the beam lights {would_light} pixels"
     );
 }
+
+/// A shadow without a camera of its own takes the frame of the first light
+/// with a shape that references it: Fig. 14 without its written-out camera
+/// (the fills, which come first in the file, share the shadow but have no
+/// shape) renders exactly as with it.
+#[test]
+fn shared_shadow_defaults_to_the_shaped_light_frame() {
+    let with_camera = shoot(surfaces("fig14.rig"));
+    let mut doc = surfaces("fig14.rig");
+    assert!(key_shadow(&mut doc).camera.is_some());
+    key_shadow(&mut doc).camera = None;
+    let default_camera = shoot(doc);
+    let mut differ = 0;
+    for i in with_camera.pixels() {
+        for layer in ["key", "fill1", "fill2"] {
+            let (a, b) = (with_camera.layer(layer)[i], default_camera.layer(layer)[i]);
+            differ += usize::from(!(0..3).all(|c| close(a[c], b[c], 1e-4)));
+        }
+    }
+    assert_eq!(differ, 0);
+}

@@ -42,8 +42,8 @@ fn shrink(doc: &mut Document, width: u32, height: u32, spp: u32) {
 
 fn render_doc(doc: &Document) -> (Scene, render::Frame) {
     let scene = Scene::from_document(doc).unwrap_or_else(|e| panic!("{e}"));
-    let frame = render::render(&scene, &render::RenderOptions::default())
-        .unwrap_or_else(|e| panic!("{e}"));
+    let frame =
+        render::render(&scene, &render::RenderOptions::default()).unwrap_or_else(|e| panic!("{e}"));
     (scene, frame)
 }
 
@@ -232,8 +232,14 @@ fn fig17_cookie_cuts_the_key_to_the_window() {
     }
     // Both kinds are there, and the darkness inside the shape is the
     // cookie's (the mullions and the corners around the arch).
-    assert!(opaque >= 20 && window >= 20, "opaque {opaque}, window {window}");
-    assert!(opaque_in_shape >= 8, "opaque inside the shape {opaque_in_shape}");
+    assert!(
+        opaque >= 20 && window >= 20,
+        "opaque {opaque}, window {window}"
+    );
+    assert!(
+        opaque_in_shape >= 8,
+        "opaque inside the shape {opaque_in_shape}"
+    );
 }
 
 /// A top-down test bench for projected textures: an orthographic camera
@@ -311,10 +317,7 @@ fn predicted_checker(origin: Vec2) -> Vec<bool> {
             let x = -3.2 + 0.1 * (px as f32 + 0.5);
             let z = -2.4 + 0.1 * (py as f32 + 0.5);
             let in_shape = x.abs() < 1.6 && z.abs() < 1.6;
-            let st = Vec2::new(
-                (x - origin.x + 1.6) / 3.2,
-                (-(z - origin.y) + 1.6) / 3.2,
-            );
+            let st = Vec2::new((x - origin.x + 1.6) / 3.2, (-(z - origin.y) + 1.6) / 3.2);
             lit.push(in_shape && checker_white(st));
         }
     }
@@ -439,9 +442,15 @@ fn fig18_dapple_darkens_the_pool_as_the_matte_says() {
     }
     assert!(n > 400, "the pool covers {n} pixels");
     let (ratio, want) = (ratio_sum / n as f32, matte_sum / n as f32);
-    assert!((ratio - want).abs() < 0.03, "mean ratio {ratio}, matte {want}");
+    assert!(
+        (ratio - want).abs() < 0.03,
+        "mean ratio {ratio}, matte {want}"
+    );
     let (dark, matte_dark) = (dark as f32 / n as f32, matte_dark as f32 / n as f32);
-    assert!((dark - matte_dark).abs() < 0.06, "dark {dark}, matte {matte_dark}");
+    assert!(
+        (dark - matte_dark).abs() < 0.06,
+        "dark {dark}, matte {matte_dark}"
+    );
     // A dapple, not a blackout or nothing; near the image's own mean.
     assert!((0.1..0.6).contains(&dark), "dark fraction {dark}");
     assert!((ratio - matte.mean_gray()).abs() < 0.12, "ratio {ratio}");
@@ -580,11 +589,18 @@ fn shadow_directions(rays: Rays) -> [f32; 2] {
     for region in &regions[..2] {
         assert!(region.len() > 40, "a shadow of {} pixels", region.len());
         let c = region.iter().map(|&i| world(i)).sum::<Vec2>() / region.len() as f32;
-        let k = if c.distance(bases[0]) < c.distance(bases[1]) { 0 } else { 1 };
+        let k = if c.distance(bases[0]) < c.distance(bases[1]) {
+            0
+        } else {
+            1
+        };
         let d = c - bases[k];
         out[k] = d.y.atan2(d.x).to_degrees();
     }
-    assert!(out.iter().all(|a| a.is_finite()), "both objects' shadows: {out:?}");
+    assert!(
+        out.iter().all(|a| a.is_finite()),
+        "both objects' shadows: {out:?}"
+    );
     out
 }
 
@@ -615,14 +631,20 @@ fn fig23_parallel_rays_cast_parallel_shadows_radial_rays_do_not() {
         "parallel rays: shadows at {parallel:?}"
     );
     for a in parallel {
-        assert!(angle_between(a, along_axis).abs() < 3.0, "{a} vs axis {along_axis}");
+        assert!(
+            angle_between(a, along_axis).abs() < 3.0,
+            "{a} vs axis {along_axis}"
+        );
     }
 
     let radial = shadow_directions(Rays::Radial);
     let spread = angle_between(radial[0], radial[1]).abs();
     assert!(spread > 6.0, "radial rays: shadows at {radial:?}");
     let below = Vec2::new(from.x, from.z);
-    for (a, base) in radial.iter().zip([Vec2::new(-1.3, -0.5), Vec2::new(1.1, 0.1)]) {
+    for (a, base) in radial
+        .iter()
+        .zip([Vec2::new(-1.3, -0.5), Vec2::new(1.1, 0.1)])
+    {
         let d = base - below;
         let want = d.y.atan2(d.x).to_degrees();
         assert!(angle_between(*a, want).abs() < 3.0, "radial {a} vs {want}");
@@ -687,7 +709,8 @@ translate = [-0.8, 1, 0]
 /// key's layer is exactly that of the light without the noise.
 #[test]
 fn noise_dirties_the_light_and_zero_amplitude_is_exact() {
-    let noise = |amplitude: f32| format!("kind = \"noise\"\namplitude = {amplitude}\nfrequency = 4");
+    let noise =
+        |amplitude: f32| format!("kind = \"noise\"\namplitude = {amplitude}\nfrequency = 4");
     let inside = |key: &[Vec3]| -> Vec<f32> {
         // The square's interior: columns 17..47, rows 9..39.
         (9..39)
@@ -727,7 +750,11 @@ fn build_error(doc: &Document) -> String {
 fn bad_texture_files_are_errors_naming_file_and_key() {
     let base = load("fig18.rig");
     let set_file = |doc: &mut Document, path: PathBuf| {
-        let tex = doc.textures.iter_mut().find(|t| t.name == "leaves").unwrap();
+        let tex = doc
+            .textures
+            .iter_mut()
+            .find(|t| t.name == "leaves")
+            .unwrap();
         let TextureKind::Cookie { file, .. } = &mut tex.kind else {
             panic!("leaves is a cookie");
         };
@@ -756,7 +783,11 @@ fn bad_texture_files_are_errors_naming_file_and_key() {
 
     // leaves.png is a grey image: it has no alpha.
     let mut no_alpha = base.clone();
-    let tex = no_alpha.textures.iter_mut().find(|t| t.name == "leaves").unwrap();
+    let tex = no_alpha
+        .textures
+        .iter_mut()
+        .find(|t| t.name == "leaves")
+        .unwrap();
     let TextureKind::Cookie { channel, .. } = &mut tex.kind else {
         panic!("leaves is a cookie");
     };
@@ -766,4 +797,3 @@ fn bad_texture_files_are_errors_naming_file_and_key() {
         assert!(message.contains(part), "{part:?} not in {message:?}");
     }
 }
-

@@ -517,8 +517,13 @@ fn fig20_slide_tints_the_pool_with_the_cards_colors() {
 
 // --- Fig. 23: parallel and radial rays ----------------------------------------
 
-/// The direction (degrees, atan2 of z over x on the floor) from `base` to
-/// the centroid of the largest shadow region nearest it.
+/// Fig. 23's scene without the torus, seen from straight above, with the
+/// key's rays set to `rays`: the direction of the cylinder's and of the
+/// cube's shadow on the floor, in that order (degrees, atan2 of z over x),
+/// from the object's base centre to the centroid of its shadow. Shadow
+/// pixels are floor pixels where the key with its shadow gives less than
+/// half of the key without it; each of the two largest connected regions
+/// belongs to the object whose base is nearest its centroid.
 fn shadow_directions(rays: Rays) -> [f32; 2] {
     let mut doc = load("fig23.rig");
     shrink(&mut doc, 128, 96, 1);

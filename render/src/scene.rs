@@ -427,6 +427,13 @@ impl Scene {
         &self.shadows
     }
 
+    /// The world-space bounding box `(min, max)` of every triangle (min >
+    /// max when the scene is empty).
+    #[must_use]
+    pub fn bounds(&self) -> (Vec3, Vec3) {
+        self.bounds
+    }
+
     /// The scene's fog, if it has any.
     #[must_use]
     pub fn fog(&self) -> Option<&SceneFog> {

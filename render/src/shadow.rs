@@ -121,7 +121,15 @@ pub fn shadow_pass(scene: &Scene, doc: &Document, file: &str) -> Result<Shadows,
             ));
         }
         let window = lightrig::window_frame(first).map_err(|e| err(&shadow.name, e.to_string()))?;
-        let frame = lightrig::shadow_camera(shadow, &window).map_err(|e| err(&shadow.name, e))?;
+        let frame = match (&shadow.camera, parallel_direction(first, &window)) {
+            // A light with parallel rays casts parallel shadows: its default
+            // camera is a parallel projection along the rays, covering the
+            // scene's bounds.
+            (None, Some(dir)) => {
+                parallel_camera(&window, dir, scene.bounds()).map_err(|e| err(&shadow.name, e))?
+            }
+            _ => lightrig::shadow_camera(shadow, &window).map_err(|e| err(&shadow.name, e))?,
+        };
         let map = render_map(scene, frame, *resolution, &out.casters[index])
             .map_err(|e| err(&shadow.name, e.to_string()))?;
         if let Some(path) = save {
@@ -132,6 +140,48 @@ pub fn shadow_pass(scene: &Scene, doc: &Document, file: &str) -> Result<Shadows,
     }
     out.pass_time = start.elapsed();
     Ok(out)
+}
+
+/// The world direction a light's parallel rays travel, `None` for radial
+/// rays.
+fn parallel_direction(light: &lightrig::LightDesc, window: &projector::Frame) -> Option<Vec3> {
+    match light.params.rays {
+        lightrig::Rays::Radial => None,
+        lightrig::Rays::Parallel => Some(window.axis()),
+        lightrig::Rays::ParallelTo(d) => d.try_normalize(),
+    }
+}
+
+/// A parallel shadow camera along `dir` through the light's apex, its
+/// window covering every corner of the scene's bounding box `(min, max)`
+/// (grown by 1 %).
+fn parallel_camera(
+    window: &projector::Frame,
+    dir: Vec3,
+    (lo, hi): (Vec3, Vec3),
+) -> Result<projector::Frame, String> {
+    let origin = window.origin();
+    let up = if dir.cross(Vec3::Y).length_squared() > 1e-6 {
+        Vec3::Y
+    } else {
+        Vec3::Z
+    };
+    let frame = projector::Frame::look_at(origin, origin + dir, up).map_err(|e| e.to_string())?;
+    let mut half = glam::Vec2::splat(1e-3);
+    if lo.cmple(hi).all() {
+        for i in 0..8 {
+            let corner = Vec3::new(
+                if i & 1 == 0 { lo.x } else { hi.x },
+                if i & 2 == 0 { lo.y } else { hi.y },
+                if i & 4 == 0 { lo.z } else { hi.z },
+            );
+            let l = frame.to_local(corner);
+            half = half.max(glam::Vec2::new(l.x.abs(), l.y.abs()));
+        }
+    }
+    frame
+        .with_window(projector::Projection::Parallel, half * 1.01)
+        .map_err(|e| e.to_string())
 }
 
 /// Renders a `size` × `size` depth map from `frame` with only the objects

@@ -1411,3 +1411,43 @@ fn shared_shadow_defaults_to_the_shaped_light_frame() {
     }
     assert_eq!(differ, 0);
 }
+
+/// Fig. 23 with a shadow map instead of ray-traced shadows: a light with
+/// parallel rays gets a parallel shadow camera along its rays by default,
+/// so the map agrees with the ray-traced shadows away from edges.
+#[test]
+fn parallel_rays_get_a_parallel_shadow_map() {
+    let traced = shoot(surfaces("fig23.rig"));
+    let mut doc = surfaces("fig23.rig");
+    let shadow = doc
+        .shadows
+        .iter_mut()
+        .find(|s| s.name == "key")
+        .expect("fig23's shadow");
+    assert!(matches!(
+        shadow.method,
+        lightrig::ShadowMethod::Raytraced { .. }
+    ));
+    shadow.method = lightrig::ShadowMethod::Map {
+        resolution: 1024,
+        blur: 0.0,
+        samples: 1,
+        bias: 0.02,
+        slope_bias: 1.5,
+        file: None,
+        save: None,
+    };
+    let mapped = shoot(doc);
+    let (mut differ, mut dark) = (0usize, 0usize);
+    for i in traced.pixels() {
+        let (a, b) = (traced.key(i), mapped.key(i));
+        differ += usize::from(!close(a, b, 0.05));
+        dark += usize::from(a == 0.0 && traced.frame.id[i] >= 0.0);
+    }
+    let n = traced.pixels().len();
+    assert!(dark > n / 50, "the figure has shadows ({dark} dark pixels)");
+    assert!(
+        differ * 100 < n * 3,
+        "{differ} of {n} pixels differ (radial map shadows would)"
+    );
+}

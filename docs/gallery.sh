@@ -54,6 +54,9 @@ ls examples/fig[0-9][0-9].rig | xargs -P "$JOBS" -I{} sh -c '
 rendered=$(date +%s.%N)
 
 cargo run -q $flag -p tests --example gallery -- finish "$out" docs/gallery.md >&2
+# The Toy Story plates (issue 9): their own renders, and a Plates section
+# appended to docs/gallery.md.
+examples/plates/gallery.sh >&2
 done_at=$(date +%s.%N)
 
 awk -v a="$start" -v b="$rendered" -v c="$done_at" -v j="$JOBS" 'BEGIN {

@@ -619,6 +619,26 @@ impl Light {
     #[inline]
     #[must_use]
     pub fn illuminate_with<O: Occluder + ?Sized>(&self, p: Vec3, occ: &O) -> Option<Illumination> {
+        self.evaluate::<false, O>(p, occ)
+    }
+
+    /// [`Light::illuminate_with`] for a fog particle: the same stages, but
+    /// shadow maps are read with one bilinear tap instead of their
+    /// percentage-closer filter. The march along the view ray and the
+    /// pixel's samples already average the volume of darkness's boundary,
+    /// so the filter's taps would only multiply the fog's cost.
+    #[inline]
+    #[must_use]
+    pub fn illuminate_fog<O: Occluder + ?Sized>(&self, p: Vec3, occ: &O) -> Option<Illumination> {
+        self.evaluate::<true, O>(p, occ)
+    }
+
+    #[inline]
+    fn evaluate<const FOG: bool, O: Occluder + ?Sized>(
+        &self,
+        p: Vec3,
+        occ: &O,
+    ) -> Option<Illumination> {
         if !self.enabled {
             return None;
         }
@@ -634,6 +654,7 @@ impl Light {
                 Stage::Cookie(c) => atten *= c.factor(p, &self.frame),
                 Stage::Slide(s) => filter *= s.filter(p, &self.frame),
                 Stage::Noise(n, k) => filter *= mix(n.factor(p, &self.frame), *k),
+                Stage::ShadowMap(m) if FOG => filter *= m.fog_factor(p),
                 Stage::ShadowMap(m) => filter *= m.factor(p),
                 Stage::ShadowRay(r) => filter *= r.factor(p, occ),
                 Stage::Falloff(f) => atten *= f.factor(self.falloff_distance(l)),
@@ -869,6 +890,18 @@ impl MapShadow {
     #[inline]
     fn factor(&self, p: Vec3) -> Vec3 {
         let v = self.map.visibility(p, &self.filter);
+        shadowmap::shadow_factor(v, self.density, self.color)
+    }
+
+    /// One bilinear tap, same biases (for fog).
+    #[inline]
+    fn fog_factor(&self, p: Vec3) -> Vec3 {
+        let filter = ShadowFilter {
+            blur: 0.0,
+            samples: 1,
+            ..self.filter
+        };
+        let v = self.map.visibility(p, &filter);
         shadowmap::shadow_factor(v, self.density, self.color)
     }
 }

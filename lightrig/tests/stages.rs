@@ -374,3 +374,57 @@ fn raytraced_shadows_ask_the_occluder_toward_the_right_origin() {
         Some(ShadowTarget::Point(Vec3::new(3.0, 1.0, 0.0)))
     );
 }
+
+#[test]
+fn fog_reads_shadow_maps_with_one_tap() {
+    let light = key(&[], &["s"]);
+    let frame = lightrig::window_frame(&light).unwrap();
+    let map = DepthMap::from_fn(
+        frame,
+        64,
+        64,
+        |x, _| if x < 32 { 1.0 } else { f32::INFINITY },
+    )
+    .unwrap();
+    let maps = vec![Some(Arc::new(map))];
+    let cache = ImageCache::new();
+    let blurred = ShadowMethod::Map {
+        resolution: 64,
+        blur: 0.2,
+        samples: 64,
+        bias: 0.01,
+        slope_bias: 0.0,
+        file: None,
+        save: None,
+    };
+    let l = compile(
+        &light,
+        &[],
+        &[shadow("s", blurred, 1.0, Vec3::ZERO)],
+        &maps,
+        &cache,
+    );
+    let occ = lightrig::NoOcclusion;
+    // Near the shadow's edge the filter blends; the fog's single tap does not.
+    let p = Vec3::new(0.02, 0.0, 2.0);
+    let surface = l.illuminate_with(p, &occ).map_or(0.0, |i| i.color.x);
+    let fog = l.illuminate_fog(p, &occ).map_or(0.0, |i| i.color.x);
+    assert!(
+        surface > 0.0 && surface < 1.0,
+        "the filter blends at the edge: {surface}"
+    );
+    assert!(
+        fog == 0.0 || fog == 1.0 || (fog - surface).abs() > 0.05,
+        "{fog} vs {surface}"
+    );
+    // Far from the edge both agree.
+    for p in [
+        Vec3::new(0.4, 0.0, 2.0),
+        Vec3::new(-0.4, 0.0, 2.0),
+        Vec3::new(0.4, 0.0, 0.5),
+    ] {
+        let a = l.illuminate_with(p, &occ).map(|i| i.color);
+        let b = l.illuminate_fog(p, &occ).map(|i| i.color);
+        assert_eq!(a, b, "at {p}");
+    }
+}

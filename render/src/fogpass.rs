@@ -116,7 +116,7 @@ impl SceneFog {
                 .fog
                 .integrate(origin, dir, t_end, &[span], jitter, |x| {
                     light
-                        .illuminate_with(x, occ)
+                        .illuminate_fog(x, occ)
                         .map(|il| (il.color, il.to_light))
                 })
                 * scale;

@@ -1244,7 +1244,11 @@ fn light_integral(light: &Light, (o, d): (Vec3, Vec3), t_end: f32) -> (f32, f32)
 /// without + fog.
 #[test]
 fn fog_lies_only_inside_the_key_pyramid() {
-    let shot = shoot(load("fig02.rig"));
+    // A fine march (the shipped 0.4 relies on many samples per pixel to
+    // average its jitter): the comparison is with the exact integral.
+    let mut doc = load("fig02.rig");
+    doc.fog.as_mut().expect("Fig. 2 has fog").step_length = 0.1;
+    let shot = shoot(doc);
     let density = shot.doc.fog.as_ref().expect("Fig. 2 has fog").density;
     let plain = shoot(surfaces("fig02.rig"));
     let key = shot.light("key");

@@ -9,6 +9,7 @@
 //! the box filter, so a pixel's every buffer comes from one camera ray.
 //! Tests about surfaces turn the fog off (DECISIONS.md: a light's layer is
 //! its surface light plus its fog).
+#![allow(clippy::needless_range_loop)] // pixel loops index several layers in step
 
 use lightrig::{Document, PixelFilter, ShadowMethod, TextureKind};
 use render::{Frame, RenderOptions, Scene};

@@ -100,12 +100,14 @@ pub fn shadow_pass(scene: &Scene, doc: &Document, file: &str) -> Result<Shadows,
             continue;
         };
         if let Some(path) = map_file {
-            let map = DepthMap::read_exr_sized(path, *resolution, *resolution)
-                .or_else(|e| match e.kind() {
-                    shadowmap::ErrorKind::SizeMismatch { .. } => DepthMap::read_exr(path),
-                    _ => Err(e),
-                })
-                .map_err(|e| err(&shadow.name, format!("`file`: {e}")))?;
+            // The file must be the size the table says (`resolution`), so
+            // a stale or wrong map is an error, not a silent mismatch.
+            let map = DepthMap::read_exr_sized(path, *resolution, *resolution).map_err(|e| {
+                err(
+                    &shadow.name,
+                    format!("`file` (with `resolution` = {resolution}): {e}"),
+                )
+            })?;
             out.maps[index] = Some(Arc::new(map));
             continue;
         }

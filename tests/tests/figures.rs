@@ -1212,6 +1212,22 @@ fn shadow_map_files() {
             "{message:?} does not name the scene"
         );
     }
+
+    // A map of the wrong size (the table says another resolution) is an
+    // error too, naming the file and both sizes' key.
+    let mut doc = surfaces("fig11.rig");
+    set(&mut doc, Some(&saved), None);
+    if let ShadowMethod::Map { resolution, .. } = &mut key_shadow(&mut doc).method {
+        *resolution /= 2;
+    }
+    let message = match Scene::from_document(&doc) {
+        Ok(_) => panic!("a map of the wrong size was accepted"),
+        Err(e) => e.to_string(),
+    };
+    assert!(
+        message.contains("key_shadow.exr") && message.contains("resolution"),
+        "{message:?}"
+    );
 }
 
 // ---------------------------------------------------------------------------

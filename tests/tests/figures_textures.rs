@@ -3,10 +3,14 @@
 //! matte), Fig. 20 (a color slide), Fig. 23 (parallel against radial rays),
 //! and the controls section 2.4 lists with them: blur that grows with the
 //! projection distance, noise ("dirty" lights), a cheated projection frame,
-//! and bad texture input.
+//! and bad texture input. Then the scenes of the paper's diagram figures:
+//! Fig. 4 (the superellipse family), Fig. 8 (the nested pyramids in the
+//! fog), Fig. 19 (the two mattes), Fig. 21 (the beam distribution) and
+//! Fig. 22 (distance falloff).
 //!
-//! Every test renders small images (at most 128 × 96, 1–2 samples per
-//! pixel). Tests about surfaces turn the fog off (`doc.fog = None`,
+//! Every test renders small images (at most 128 × 96, 1–4 samples per
+//! pixel; 200 × 150 and 256 × 192 for the fog profile of Fig. 8 and the
+//! outlines of Fig. 4). Tests about surfaces turn the fog off (`doc.fog = None`,
 //! DECISIONS.md: a light's layer holds its fog too) and read the key's own
 //! layer, so the fills never count. Predictions are made independently of
 //! the renderer: the projection's (s, t) from the light's frame
@@ -801,4 +805,589 @@ fn bad_texture_files_are_errors_naming_file_and_key() {
     for part in ["fig18.rig", "key", "leaves", "leaves.png", "channel", "A"] {
         assert!(message.contains(part), "{part:?} not in {message:?}");
     }
+}
+
+// --- The diagram figures as scenes: Figs. 4, 8, 19, 21, 22 ---------------------
+
+/// A `from`/`to`/`up` light's frame by hand (DECISIONS.md: +z toward `to`,
+/// +y `up` made orthogonal to it, x = y × z, the light's left).
+struct Axes {
+    from: Vec3,
+    x: Vec3,
+    y: Vec3,
+    z: Vec3,
+}
+
+impl Axes {
+    fn of(desc: &lightrig::LightDesc) -> Self {
+        let lightrig::Placement::LookAt { from, to, up } = desc.params.placement else {
+            panic!("{} is placed with from/to", desc.name);
+        };
+        let z = (to - from).normalize();
+        let y = (up - z * up.dot(z)).normalize();
+        Self {
+            from,
+            x: y.cross(z),
+            y,
+            z,
+        }
+    }
+
+    /// World point `p` in light space.
+    fn local(&self, p: Vec3) -> Vec3 {
+        let d = p - self.from;
+        Vec3::new(d.dot(self.x), d.dot(self.y), d.dot(self.z))
+    }
+}
+
+fn light_named<'a>(doc: &'a Document, name: &str) -> &'a lightrig::LightDesc {
+    doc.lights
+        .iter()
+        .find(|l| l.name == name)
+        .unwrap_or_else(|| panic!("no light {name}"))
+}
+
+/// The superellipse of appendix A with radii `a`, `b` and roundness `d`,
+/// as a radius: 1 on the curve, below 1 inside, `max(|x|/a, |y|/b)` for
+/// the rectangle (d = 0).
+fn superellipse_radius(x: f32, y: f32, a: f32, b: f32, d: f32) -> f32 {
+    let (x, y) = ((x / a).abs(), (y / b).abs());
+    if d == 0.0 {
+        x.max(y)
+    } else {
+        (x.powf(2.0 / d) + y.powf(2.0 / d)).powf(d / 2.0)
+    }
+}
+
+// --- Fig. 4: the superellipse family ---------------------------------------------
+
+/// Fig. 4: the three pools on the back wall are the superellipses of
+/// appendix A for `roundness` 1, 0.5 and 0, computed here from each light's
+/// frame and `width`/`height` alone. Wall pixels whose every point lies
+/// inside a light's curve (on the plane z = 1 of its light space) get its
+/// full light (intensity × the wall's albedo × the cosine, no falloff);
+/// pixels wholly outside get none. For every pair of the family, some of
+/// those pixels lie on opposite sides of the two curves, so a light drawn
+/// with another roundness fails.
+#[test]
+fn fig04_pools_are_the_superellipse_family() {
+    const W: u32 = 256;
+    const H: u32 = 192;
+    let mut doc = load("fig04.rig");
+    shrink(&mut doc, W, H, 1);
+    let (scene, frame) = render_doc(&doc);
+    let camera = Camera::new(scene.camera(), W, H).unwrap();
+    let wall = object_index(&doc, "wall");
+    let (wall_albedo, wall_normal) = (0.6, Vec3::Z); // base.rig, kd = 1
+    let family = [("ellipse", 1.0), ("rounded", 0.5), ("rectangle", 0.0)];
+    for (k, &(name, d)) in family.iter().enumerate() {
+        let desc = light_named(&doc, name);
+        let shape = desc.params.shape.expect("a shaped light");
+        assert_eq!(shape.roundness, d, "{name}");
+        assert_eq!(shape.edges, lightrig::SideEdges::symmetric(0.0, 0.0));
+        assert_eq!((shape.shear, shape.lamp_width), (Vec2::ZERO, 0.0));
+        assert_eq!(desc.params.falloff, 0.0);
+        let axes = Axes::of(desc);
+        let key = layer(&frame, name);
+        let (mut inside, mut outside, mut differ) = (0, 0, [0; 3]);
+        for y in 0..H {
+            for x in 0..W {
+                let Some(points) = pixel_surface(&scene, &camera, x, y, Some(wall)) else {
+                    continue;
+                };
+                // Inside (Some(true)) or outside (Some(false)) the curve of
+                // roundness r at every point, or straddling it (None).
+                let class = |r: f32| {
+                    let radii: Vec<f32> = points
+                        .iter()
+                        .map(|&p| {
+                            let q = axes.local(p);
+                            assert!(q.z > 0.0);
+                            superellipse_radius(q.x / q.z, q.y / q.z, shape.width, shape.height, r)
+                        })
+                        .collect();
+                    if radii.iter().all(|&f| f < 0.98) {
+                        Some(true)
+                    } else if radii.iter().all(|&f| f > 1.02) {
+                        Some(false)
+                    } else {
+                        None
+                    }
+                };
+                let i = (y * W + x) as usize;
+                let mine = class(d);
+                match mine {
+                    Some(true) => {
+                        inside += 1;
+                        let want = points
+                            .iter()
+                            .map(|&p| wall_normal.dot((axes.from - p).normalize()))
+                            .sum::<f32>()
+                            * desc.params.intensity
+                            * wall_albedo
+                            / points.len() as f32;
+                        let got = key[i].x;
+                        assert!(
+                            (got - want).abs() <= 0.03 * want,
+                            "{name}: pixel ({x}, {y}) inside: {got} vs {want}"
+                        );
+                    }
+                    Some(false) => {
+                        outside += 1;
+                        assert_eq!(key[i], Vec3::ZERO, "{name}: pixel ({x}, {y}) outside");
+                    }
+                    None => continue,
+                }
+                for (j, &(_, other)) in family.iter().enumerate() {
+                    let theirs = class(other);
+                    differ[j] += usize::from(theirs.is_some() && theirs != mine);
+                }
+            }
+        }
+        assert!(
+            inside > 1000 && outside > 20000,
+            "{name}: inside {inside}, outside {outside}"
+        );
+        for (j, &(other, _)) in family.iter().enumerate() {
+            if j != k {
+                assert!(
+                    differ[j] >= 20,
+                    "{name} vs {other}: only {} pixels tell them apart",
+                    differ[j]
+                );
+            }
+        }
+    }
+}
+
+// --- Fig. 8: the nested pyramids in the fog ------------------------------------
+
+/// Fig. 8: seen along the key's x axis by the scene's orthographic camera,
+/// each pixel's ray crosses the beam at one height y and depth z of light
+/// space, so its fog is the light integrated across the beam at v = y/z on
+/// the plane z = 1. At three depths, the fog across the beam is flat (within
+/// 15 %) over the core, |v| <= 0.6 `height`; strictly between none and 0.9
+/// of the core, and falling outward, in the soft zone between the inner
+/// pyramid (`height`) and the outer one (`height` + `top_edge` /
+/// `bottom_edge`) on each side; and zero outside the outer pyramid.
+#[test]
+fn fig08_fog_has_a_flat_core_and_a_graded_edge_between_the_pyramids() {
+    let (w, h) = (200, 150);
+    let mut doc = load("fig08.rig");
+    doc.render.width = w;
+    doc.render.height = h;
+    doc.render.spp = 2;
+    let desc = light_named(&doc, "key").clone();
+    let shape = desc.params.shape.expect("a shaped key");
+    let axes = Axes::of(&desc);
+    let lightrig::CameraProjection::Orthographic { height } = doc.camera.projection else {
+        panic!("Fig. 8's camera is orthographic");
+    };
+    let pixel = height / h as f32;
+    let (scene, frame) = render_doc(&doc);
+    assert_eq!(frame.fog.len(), (w * h) as usize, "the scene has fog");
+    let camera = Camera::new(scene.camera(), w, h).unwrap();
+    assert!(
+        camera.forward().dot(axes.x) < -0.9999,
+        "the camera looks along the key's -x"
+    );
+    let b = shape.height;
+    let (top, bottom) = (shape.edges.top, shape.edges.bottom);
+    let half_width = shape.width + shape.edges.left.max(shape.edges.right);
+    for z0 in [2.5f32, 3.25, 4.0] {
+        // (v, fog) of the pixels whose centre ray runs at depth z0 and
+        // crosses the whole beam before it hits anything.
+        let mut profile: Vec<(f32, f32)> = Vec::new();
+        for py in 0..h {
+            for px in 0..w {
+                let ray = camera.ray(px as f32 + 0.5, py as f32 + 0.5);
+                let o = axes.local(ray.origin);
+                if (o.z - z0).abs() > 0.5 * pixel {
+                    continue;
+                }
+                assert!(
+                    o.x > half_width * o.z + 0.5,
+                    "the camera is beside the beam"
+                );
+                let blocked = pixel_points(px, py).any(|(sx, sy)| {
+                    let ray = camera.ray(sx, sy);
+                    scene
+                        .intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)
+                        .is_some_and(|hit| {
+                            let q = axes.local(ray.origin + ray.direction * hit.t);
+                            q.x > -(half_width * q.z + pixel)
+                        })
+                });
+                if blocked {
+                    continue; // the fog ends inside the beam
+                }
+                profile.push((o.y / o.z, frame.fog[(py * w + px) as usize].x));
+            }
+        }
+        profile.sort_by(|p, q| p.0.total_cmp(&q.0));
+        // A pixel's samples reach 0.71 pixels from its centre.
+        let dv = 0.75 * pixel / z0;
+        let core: Vec<f32> = profile
+            .iter()
+            .filter(|(v, _)| v.abs() <= 0.6 * b)
+            .map(|p| p.1)
+            .collect();
+        let (lo, hi) = core
+            .iter()
+            .fold((f32::INFINITY, 0.0f32), |(l, h), &f| (l.min(f), h.max(f)));
+        let mean = core.iter().sum::<f32>() / core.len().max(1) as f32;
+        assert!(
+            core.len() >= 15 && lo > 0.0 && hi <= 1.15 * lo,
+            "depth {z0}: core of {} pixels from {lo} to {hi}",
+            core.len()
+        );
+        for (side, edge) in [(1.0f32, top), (-1.0, bottom)] {
+            // Outward from the inner pyramid.
+            let mut zone: Vec<(f32, f32)> = profile
+                .iter()
+                .map(|&(v, f)| (v * side, f))
+                .filter(|&(v, _)| v > b + dv && v < b + edge - dv)
+                .collect();
+            zone.sort_by(|p, q| p.0.total_cmp(&q.0));
+            assert!(zone.len() >= 3, "depth {z0}, side {side}: {zone:?}");
+            for &(v, f) in &zone {
+                assert!(
+                    f > 0.0 && f < 0.95 * mean,
+                    "depth {z0}: fog {f} at v = {v} in the soft zone (core {mean})"
+                );
+            }
+            for pair in zone.windows(2) {
+                assert!(
+                    pair[1].1 <= pair[0].1 + 0.02 * mean,
+                    "depth {z0}, side {side}: the edge rises: {pair:?}"
+                );
+            }
+            // Graded across the zone, from near the core's to near none.
+            let (first, last) = (zone[0].1, zone[zone.len() - 1].1);
+            assert!(
+                first > 0.4 * mean && last < 0.2 * mean,
+                "depth {z0}, side {side}: the zone runs from {first} to {last} (core {mean})"
+            );
+            let beyond = profile
+                .iter()
+                .filter(|&&(v, _)| v * side > b + edge + dv)
+                .inspect(|&&(v, f)| {
+                    assert!(
+                        f <= 1e-6 * mean,
+                        "depth {z0}: fog {f} at v = {v}, outside the outer pyramid"
+                    );
+                })
+                .count();
+            assert!(
+                beyond >= 3,
+                "depth {z0}, side {side}: {beyond} pixels outside"
+            );
+        }
+    }
+}
+
+// --- Fig. 19: the two mattes ---------------------------------------------------
+
+/// Fig. 19: each projector's square on the back wall shows its matte. The
+/// projection is unmirrored as the camera sees it (s grows to the camera's
+/// right, t upward, the light's axis at the image's centre). Over the wall
+/// pixels inside a light's square, its layer over the same light without
+/// the cookie is 1 where every point projects onto white texels of the
+/// image, 0 where every point projects onto black; its mean is the matte's
+/// mean at those points and the image's own mean (the square sees the
+/// image evenly), and so is the fraction of pixels lit above half.
+#[test]
+fn fig19_the_wall_shows_the_window_and_the_dapple() {
+    let mut doc = load("fig19.rig");
+    shrink(&mut doc, 128, 96, 2);
+    let (scene, with) = render_doc(&doc);
+    let mut plain = doc.clone();
+    for l in &mut plain.lights {
+        l.textures.clear();
+    }
+    let (_, without) = render_doc(&plain);
+    let camera = Camera::new(scene.camera(), 128, 96).unwrap();
+    let wall = object_index(&doc, "wall");
+    for (name, file) in [("cutout", "cutout.png"), ("leaves", "leaves.png")] {
+        assert_eq!(light_named(&doc, name).textures, [name]);
+        let light = light(&scene, name);
+        let matte = Texels::open(file);
+        let (a, b) = (layer(&with, name), layer(&without, name));
+        let st = |p: Vec3| light.frame().project(p).map(|q| q.st);
+        let lightrig::Placement::LookAt { to, .. } = light_named(&doc, name).params.placement
+        else {
+            panic!("{name} is placed with from/to");
+        };
+        let centre = st(to).unwrap();
+        assert!((centre - Vec2::splat(0.5)).abs().max_element() < 1e-4);
+        assert!(st(to + Vec3::X * 0.1).unwrap().x > centre.x + 0.01);
+        assert!(st(to + Vec3::Y * 0.1).unwrap().y > centre.y + 0.01);
+
+        let (mut n, mut ratio_sum, mut matte_sum, mut lit, mut matte_lit) = (0, 0.0, 0.0, 0, 0);
+        let (mut clear, mut opaque) = (0, 0);
+        for y in 0..96 {
+            for x in 0..128 {
+                let Some(points) = pixel_surface(&scene, &camera, x, y, Some(wall)) else {
+                    continue;
+                };
+                let Some(uv) = points
+                    .iter()
+                    .map(|&p| st(p).filter(|q| q.min_element() > 0.0 && q.max_element() < 1.0))
+                    .collect::<Option<Vec<Vec2>>>()
+                else {
+                    continue; // not all inside the square
+                };
+                let i = (y * 128 + x) as usize;
+                assert!(
+                    b[i].x > 0.3,
+                    "{name}: pixel ({x}, {y}) in the square is lit"
+                );
+                let texels: Vec<[u8; 3]> = uv.iter().map(|&q| matte.at(q).unwrap()).collect();
+                let m =
+                    texels.iter().map(|&t| Texels::linear(t).x).sum::<f32>() / texels.len() as f32;
+                let r = a[i].x / b[i].x;
+                // Flat white or flat black around every point (so the
+                // filtered lookup returns it exactly).
+                let flat: Vec<Option<[u8; 3]>> = uv.iter().map(|&q| matte.flat_at(q)).collect();
+                if flat.iter().all(|t| t.is_some_and(|t| t[0] == 255)) {
+                    clear += 1;
+                    assert!((r - 1.0).abs() < 0.02, "{name}: ({x}, {y}) clear: {r}");
+                } else if flat.iter().all(|t| t.is_some_and(|t| t[0] == 0)) {
+                    opaque += 1;
+                    assert_eq!(a[i], Vec3::ZERO, "{name}: ({x}, {y}) under the matte");
+                }
+                n += 1;
+                ratio_sum += r;
+                matte_sum += m;
+                lit += usize::from(r > 0.5);
+                matte_lit += usize::from(m > 0.5);
+            }
+        }
+        // The window's frame and mullions are solid black; the leaves are
+        // soft, dark at their middles.
+        let solid = if name == "cutout" { 100 } else { 0 };
+        assert!(
+            n > 800 && clear > 300 && opaque >= solid && n - lit > 100,
+            "{name}: {n} pixels, {clear} clear, {opaque} opaque, {lit} lit"
+        );
+        let (ratio, want) = (ratio_sum / n as f32, matte_sum / n as f32);
+        assert!(
+            (ratio - want).abs() < 0.03,
+            "{name}: mean {ratio}, matte {want}"
+        );
+        // (The pixels on the square's rim, left out, see the cutout's black
+        // frame.)
+        assert!(
+            (ratio - matte.mean_gray()).abs() < 0.08,
+            "{name}: mean {ratio}, image {}",
+            matte.mean_gray()
+        );
+        let (lit, matte_lit) = (lit as f32 / n as f32, matte_lit as f32 / n as f32);
+        assert!(
+            (lit - matte_lit).abs() < 0.05,
+            "{name}: lit {lit}, matte {matte_lit}"
+        );
+    }
+}
+
+// --- Fig. 21: the beam distribution ---------------------------------------------
+
+/// Fig. 21: the key straight down has `beam_distribution` n = 4 and hard
+/// edges at its half-angle theta_edge. Over the floor pixels inside its
+/// cone, its layer over the same key without the beam distribution is
+/// cos(pi/2 · theta/theta_edge)^n at the pixel's points (theta from the
+/// axis, by hand; weighted by the floor's cosine), down to nearly 0 near
+/// the rim while the plain key is still bright there; and along the image
+/// row through the pool's centre the key falls steadily outward.
+#[test]
+fn fig21_the_pool_falls_off_as_the_normalized_cosine() {
+    let mut doc = load("fig21.rig");
+    shrink(&mut doc, 96, 72, 4);
+    let desc = light_named(&doc, "key").clone();
+    let n = desc.params.beam_distribution;
+    assert_eq!((n, desc.params.falloff), (4.0, 0.0));
+    let shape = desc.params.shape.expect("a shaped key");
+    assert_eq!(shape.edges, lightrig::SideEdges::symmetric(0.0, 0.0));
+    assert_eq!((shape.roundness, shape.width), (1.0, shape.height));
+    let theta_edge = shape.width.atan();
+    let axes = Axes::of(&desc);
+    let (scene, with) = render_doc(&doc);
+    let mut flat = doc.clone();
+    light_desc(&mut flat, "key").params.beam_distribution = 0.0;
+    let (_, without) = render_doc(&flat);
+    let (a, b) = (layer(&with, "key"), layer(&without, "key"));
+    let camera = Camera::new(scene.camera(), 96, 72).unwrap();
+    let floor = object_index(&doc, "floor");
+    let theta = |p: Vec3| {
+        let q = axes.local(p);
+        q.x.hypot(q.y).atan2(q.z) / theta_edge
+    };
+    let peak = b.iter().map(|c| c.x).fold(0.0, f32::max);
+
+    let (mut checked, mut rim) = (0, 0);
+    for y in 0..72 {
+        for x in 0..96 {
+            let Some(points) = pixel_surface(&scene, &camera, x, y, Some(floor)) else {
+                continue;
+            };
+            let ratios: Vec<f32> = points.iter().map(|&p| theta(p)).collect();
+            if ratios.iter().any(|&r| r >= 0.98) {
+                continue;
+            }
+            let (mut sum, mut weight) = (0.0, 0.0);
+            for (&p, &r) in points.iter().zip(&ratios) {
+                let w = (axes.from - p).normalize().y;
+                sum += w * (std::f32::consts::FRAC_PI_2 * r).cos().powf(n);
+                weight += w;
+            }
+            let want = sum / weight;
+            let i = (y * 96 + x) as usize;
+            let got = a[i].x / b[i].x;
+            assert!(
+                (got - want).abs() < 0.03,
+                "pixel ({x}, {y}) at theta/theta_edge {:.2}: {got} vs {want}",
+                ratios[4]
+            );
+            checked += 1;
+            if ratios.iter().all(|&r| r > 0.85) {
+                rim += 1;
+                assert!(got < 0.02 && b[i].x > 0.8 * peak, "({x}, {y}): rim {got}");
+            }
+        }
+    }
+    assert!(
+        checked > 800 && rim > 30,
+        "{checked} pixels, {rim} at the rim"
+    );
+
+    // Outward from the pool's centre along its image row.
+    let (cx, cy) = camera
+        .project(axes.from + axes.z * axes.from.y / -axes.z.y)
+        .unwrap();
+    let (cx, cy) = (cx as u32, cy as u32);
+    for step in [-1i32, 1] {
+        let mut row = Vec::new();
+        let mut x = cx as i32;
+        while (0..96).contains(&x) {
+            let Some(points) = pixel_surface(&scene, &camera, x as u32, cy, Some(floor)) else {
+                break;
+            };
+            if points.iter().any(|&p| theta(p) >= 1.0) {
+                break;
+            }
+            row.push(a[(cy * 96) as usize + x as usize].x);
+            x += step;
+        }
+        assert!(row.len() > 20, "{} pixels from the centre", row.len());
+        for pair in row.windows(2) {
+            assert!(
+                pair[1] <= pair[0] + 0.005,
+                "the pool brightens outward: {row:?}"
+            );
+        }
+        assert!(row[row.len() - 1] < 0.05 * row[0], "{row:?}");
+    }
+}
+
+// --- Fig. 22: distance falloff ---------------------------------------------------
+
+/// Fig. 22: on the floor, the key's layer over the same key without
+/// falloff is `falloff::DistanceFalloff`'s factor at the points' distances
+/// from the apex (weighted by the floor's cosine): appendix B's smooth
+/// clamp inside `falloff_distance` L (above 1, below M/K, and below the
+/// inverse square it replaces) and K (L/d)^2 beyond, checked here by hand.
+/// The key's layer falls with distance, bin by bin, from bright near the
+/// light to nearly nothing at the far end of the floor.
+#[test]
+fn fig22_the_floor_shows_the_clamped_inverse_square_falloff() {
+    let mut doc = load("fig22.rig");
+    shrink(&mut doc, 96, 72, 4);
+    let desc = light_named(&doc, "key").clone();
+    let p = &desc.params;
+    let (k, l, alpha) = (p.intensity, p.falloff_distance, p.falloff);
+    let m = p.max_intensity.expect("Fig. 22 sets max_intensity");
+    assert_eq!(alpha, 2.0);
+    assert!(m > k, "the clamp rises above K");
+    let curve = falloff::DistanceFalloff::new(k, m, l, alpha).unwrap();
+    // Appendix B by hand: M e^{s (d/L)^beta} inside L, s = ln(K/M),
+    // beta = -alpha/s; K (L/d)^alpha beyond.
+    let s = (k / m).ln();
+    let beta = -alpha / s;
+    for d in [0.3 * l, 0.8 * l, l, 1.5 * l, 3.0 * l] {
+        let hand = if d < l {
+            m / k * (s * (d / l).powf(beta)).exp()
+        } else {
+            (l / d).powf(alpha)
+        };
+        assert!((curve.factor(d) - hand).abs() < 1e-4 * hand, "at {d}");
+    }
+    let axes = Axes::of(&desc);
+    let (scene, with) = render_doc(&doc);
+    let mut flat = doc.clone();
+    light_desc(&mut flat, "key").params.falloff = 0.0;
+    let (flat_scene, without) = render_doc(&flat);
+    let (a, b) = (layer(&with, "key"), layer(&without, "key"));
+    let plain = light(&flat_scene, "key");
+    let camera = Camera::new(scene.camera(), 96, 72).unwrap();
+    let floor = object_index(&doc, "floor");
+
+    let (mut checked, mut clamped, mut near) = (0, 0, 0);
+    let (mut max_ratio, mut min_ratio) = (0.0f32, f32::INFINITY);
+    let mut bins = [(0.0f32, 0usize); 12]; // the key's layer by distance, 0.5 apart
+    for y in 0..72 {
+        for x in 0..96 {
+            let Some(points) = pixel_surface(&scene, &camera, x, y, Some(floor)) else {
+                continue;
+            };
+            if !points.iter().all(|&q| plain.probe(q).factors.shape == 1.0) {
+                continue;
+            }
+            let (mut sum, mut weight) = (0.0, 0.0);
+            for &q in &points {
+                let w = (axes.from - q).normalize().y;
+                sum += w * curve.factor(axes.from.distance(q));
+                weight += w;
+            }
+            let want = sum / weight;
+            let i = (y * 96 + x) as usize;
+            let got = a[i].x / b[i].x;
+            assert!(
+                (got - want).abs() <= 0.03 * want + 1e-3,
+                "pixel ({x}, {y}): {got} vs {want}"
+            );
+            checked += 1;
+            max_ratio = max_ratio.max(got);
+            min_ratio = min_ratio.min(got);
+            let d = points.iter().map(|&q| axes.from.distance(q)).sum::<f32>() / 9.0;
+            if points.iter().all(|&q| axes.from.distance(q) < l) {
+                clamped += 1;
+                assert!(got > 1.0, "({x}, {y}): {got} at {d}, inside L");
+            }
+            if points.iter().all(|&q| axes.from.distance(q) < 0.8 * l) {
+                near += 1;
+                let power = (l / d).powf(alpha);
+                assert!(got < 0.97 * power, "({x}, {y}): {got} at {d}, not clamped");
+            }
+            if let Some(bin) = bins.get_mut((d / 0.5) as usize) {
+                bin.0 += a[i].x;
+                bin.1 += 1;
+            }
+        }
+    }
+    assert!(
+        checked > 400 && clamped >= 20 && near >= 5,
+        "{checked} pixels, {clamped} inside L, {near} inside 0.8 L"
+    );
+    assert!(max_ratio <= m / k, "the clamp holds: {max_ratio}");
+    assert!(min_ratio < 0.1, "far from the light: {min_ratio}");
+    let means: Vec<f32> = bins
+        .iter()
+        .filter(|b| b.1 >= 5)
+        .map(|b| b.0 / b.1 as f32)
+        .collect();
+    assert!(means.len() >= 6, "{means:?}");
+    for pair in means.windows(2) {
+        assert!(pair[1] < pair[0], "the key grows with distance: {means:?}");
+    }
+    assert!(means[means.len() - 1] < 0.1 * means[0], "{means:?}");
 }

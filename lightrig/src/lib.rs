@@ -1,5 +1,86 @@
-//! lightrig: one cinematographic light (Barzel 1997, Fig. 24) and the
-//! `.rig` file format. Work in progress.
+//! lightrig: the cinematographic light of Barzel's "Lighting Controls for
+//! Computer Cinematography" (JGT 1997), the model Pixar lit *Toy Story*
+//! with, and the `.rig` file format that describes a scene of such lights.
+//!
+//! A light answers one question, as a RenderMan light shader does: given a
+//! point anywhere in space, what color arrives there and from which
+//! direction (section 3). The answer is Fig. 24 of the paper, a short chain
+//! of factors computed in the light's own frame (apex at the origin,
+//! looking down +Z):
+//!
+//! ```text
+//! atten = cuton/cutoff(z) · clipSuperellipse(P1) · cookies · falloff(d) · beam
+//! color = intensity · color · atten · blockers · slides · noise · shadows
+//! ```
+//!
+//! The key design decision is the paper's own (section 3): a light is
+//! *compiled* once ([`Light::compile`], [`Light::compile_with`]) into the
+//! list of stages it actually uses, in Fig. 24's order, so a feature that is
+//! off costs nothing, and evaluation ([`Light::illuminate`]) stops as soon
+//! as the attenuation reaches zero. [`Light::probe`] computes every factor
+//! separately: a light meter for the artist (`lightrig probe`).
+//!
+//! The crate is built from the workspace's math crates: the soft
+//! superellipse of appendix A (`superellipse`), the edge curves, cuton and
+//! cutoff, beam and the distance falloff of appendix B (`falloff`), the
+//! placeable projection [`projector::Frame`] shared by blockers, textures and
+//! shadow cameras, and depth-map lookups (`shadowmap`). It also owns the
+//! whole `.rig` document ([`rig`]): TOML read with spans for every key, so
+//! every error names the file, line, column and key ([`rig::Error`]).
+//!
+//! # Conventions
+//! - World space is right-handed, Y up. Light space: apex at the origin,
+//!   looking down +Z; +y is `up` made orthogonal to the axis and x = y × z,
+//!   so +x is the light's *left*. Per-side edges are named from the light's
+//!   point of view (`left` is +x).
+//! - `width`/`height` are half-extents on the plane z = 1 (tangents of the
+//!   half-angles); distances are world (light-space) units; angles are
+//!   radians in code and degrees in `.rig` files.
+//! - Colors are linear RGB, plus a fourth "ultraviolet" channel.
+//! - `docs/light-model.md` states each stage exactly; `docs/rig-format.md`
+//!   lists every key with unit, range and default.
+//!
+//! # Example
+//! ```
+//! use glam::Vec3;
+//! use lightrig::{Light, LightDesc, LightParams, Placement, ShapeParams, SideEdges};
+//!
+//! // A round spot 4 units above the floor, looking straight down: full
+//! // intensity inside tan(θ) = 0.5, fading to zero at 0.6.
+//! let desc = LightDesc {
+//!     name: "key".into(),
+//!     params: LightParams {
+//!         placement: Placement::LookAt { from: Vec3::new(0.0, 4.0, 0.0), to: Vec3::ZERO, up: Vec3::Z },
+//!         shape: Some(ShapeParams {
+//!             width: 0.5,
+//!             height: 0.5,
+//!             edges: SideEdges::symmetric(0.1, 0.1),
+//!             ..ShapeParams::default()
+//!         }),
+//!         ..LightParams::default()
+//!     },
+//!     ..LightDesc::default()
+//! };
+//! let light = Light::compile(&desc, &[]).unwrap();
+//!
+//! // Under the light: all of it, arriving from straight above.
+//! let centre = light.illuminate(Vec3::ZERO).unwrap();
+//! assert_eq!(centre.color, Vec3::ONE);
+//! assert!((centre.to_light - Vec3::Y).length() < 1e-6);
+//! // Halfway through the soft edge (window 0.55 = 2.2 / 4): smoothstep's 0.5.
+//! let edge = light.probe(Vec3::new(2.2, 0.0, 0.0));
+//! assert!((edge.factors.shape - 0.5).abs() < 1e-4);
+//! // Outside the outer pyramid: nothing.
+//! assert!(light.illuminate(Vec3::new(3.0, 0.0, 0.0)).is_none());
+//!
+//! // The same light from a .rig file.
+//! let doc = lightrig::rig::parse_str(
+//!     "[[light]]\nname = \"key\"\nfrom = [0, 4, 0]\nto = [0, 0, 0]\nwidth = 0.5\nheight = 0.5\n",
+//!     None,
+//! )
+//! .unwrap();
+//! assert_eq!(doc.lights[0].params.shape.unwrap().width, 0.5);
+//! ```
 #![deny(missing_docs)]
 
 pub mod anim;

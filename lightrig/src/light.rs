@@ -642,7 +642,6 @@ impl Light {
         if !self.enabled {
             return None;
         }
-        let (to_light, distance) = self.direction(p)?;
         let l = self.frame.to_local(p);
         let mut atten = 1.0f32;
         let mut filter = Vec3::ONE;
@@ -668,6 +667,9 @@ impl Light {
         if color.max_element() <= 0.0 && self.ultraviolet <= 0.0 {
             return None;
         }
+        // The direction last: most points a light does not reach leave
+        // through a stage above without paying for the square root.
+        let (to_light, distance) = self.direction(p)?;
         Some(Illumination {
             color,
             ultraviolet: self.ultraviolet * atten * filter.element_sum() / 3.0,

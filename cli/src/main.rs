@@ -1,5 +1,6 @@
 //! The `lightrig` command: render and probe `.rig` scenes.
 
+mod check;
 mod diagnostic;
 mod probe;
 mod render_cmd;
@@ -22,6 +23,9 @@ enum Command {
     Render(render_cmd::RenderArgs),
     /// A light meter: what each light delivers at points in space.
     Probe(probe::ProbeArgs),
+    /// Read a scene as `render` would (includes, meshes, textures, shadow
+    /// maps, every light) and report it, without rendering.
+    Check(check::CheckArgs),
 }
 
 fn main() -> ExitCode {
@@ -29,6 +33,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Render(args) => render_cmd::run(args),
         Command::Probe(args) => probe::run(args),
+        Command::Check(args) => check::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

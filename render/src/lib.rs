@@ -85,6 +85,7 @@ pub mod fogpass;
 pub mod mesh;
 pub mod output;
 pub mod primitive;
+mod raster;
 mod render;
 pub mod sample;
 pub mod scene;

@@ -421,6 +421,26 @@ impl Scene {
         })
     }
 
+    /// Number of triangles (in BVH order).
+    #[must_use]
+    pub fn triangle_count(&self) -> usize {
+        self.triangles.len()
+    }
+
+    /// The world-space vertices of triangle `i` (BVH order) and the index
+    /// of its object.
+    #[inline]
+    #[must_use]
+    pub fn triangle(&self, i: usize) -> ([Vec3; 3], u32) {
+        let t = &self.triangles[i];
+        let v0 = Vec3::from(t.v0);
+        // RtTriangle keeps e1 = v0 − v1 and e2 = v2 − v0.
+        (
+            [v0, v0 - Vec3::from(t.e1), v0 + Vec3::from(t.e2)],
+            self.tri_object[i],
+        )
+    }
+
     /// The scene's shadows (maps and ray-traced shadow data).
     #[must_use]
     pub fn shadows(&self) -> &Shadows {

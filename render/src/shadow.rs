@@ -187,12 +187,33 @@ fn parallel_camera(
 }
 
 /// Renders a `size` × `size` depth map from `frame` with only the objects
-/// marked in `casters`, rows in parallel. Parallel frames see occluders
-/// behind their origin too (rays start 1e4 units back).
+/// marked in `casters`, by rasterizing their triangles (a z-buffer at the
+/// texel centres, bands of rows in parallel): the same surfaces as
+/// [`trace_map`] finds, except for texels whose centre lies exactly on a
+/// silhouette edge, many times faster. Parallel frames see occluders
+/// behind their origin too (as far as 1e4 units back).
 ///
 /// # Errors
 /// The shadowmap crate's error for an absurd size.
 pub fn render_map(
+    scene: &Scene,
+    frame: projector::Frame,
+    size: u32,
+    casters: &[bool],
+) -> Result<DepthMap, shadowmap::Error> {
+    if size == 0 || size > shadowmap::MAX_SIZE {
+        return DepthMap::new(frame, size, size, Vec::new());
+    }
+    let depths = crate::raster::depth_map(scene, &frame, size, casters);
+    DepthMap::new(frame, size, size, depths)
+}
+
+/// [`render_map`] by tracing one ray per texel centre through the BVH
+/// (rows in parallel): the reference the rasterized map is tested against.
+///
+/// # Errors
+/// The shadowmap crate's error for an absurd size.
+pub fn trace_map(
     scene: &Scene,
     frame: projector::Frame,
     size: u32,
@@ -209,7 +230,14 @@ pub fn render_map(
             (0..size)
                 .map(|x| {
                     let (origin, dir) = if parallel {
-                        DepthMap::pixel_ray_from_depth(&frame, size, size, x, y, -1e4)
+                        DepthMap::pixel_ray_from_depth(
+                            &frame,
+                            size,
+                            size,
+                            x,
+                            y,
+                            crate::raster::PARALLEL_NEAR,
+                        )
                     } else {
                         DepthMap::pixel_ray(&frame, size, size, x, y)
                     };

@@ -36,8 +36,9 @@ pub struct RenderArgs {
     pub scene: PathBuf,
 
     /// The multi-layer OpenEXR to write: the beauty as R G B A, one layer
-    /// per light (`key.R key.G key.B`, ...), Z, N.X N.Y N.Z, id and
-    /// ultraviolet. Written to a temporary file and renamed, so a failed
+    /// per light (`key.R key.G key.B`, ...; a light's layer includes its
+    /// fog), Z, N.X N.Y N.Z, id, ultraviolet and, with fog, `fog.R fog.G
+    /// fog.B` (the fog alone). Written to a temporary file and renamed, so a failed
     /// render leaves an earlier file intact. A frame-number pattern
     /// (`out.####.exr`, `out.%04d.exr`) is replaced by each frame; it is
     /// required when several frames are rendered.

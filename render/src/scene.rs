@@ -312,11 +312,7 @@ impl Scene {
         // The shadow pass (before the lights, which reference its maps),
         // then every light compiled with its blockers, textures (images
         // loaded once, shared) and shadows.
-        let shadow_doc = Document {
-            lights: light_descs.clone(),
-            ..doc.clone()
-        };
-        scene.shadows = shadow_pass(&scene, &shadow_doc, &scene.file)?;
+        scene.shadows = shadow_pass(&scene, doc, &light_descs, &scene.file)?;
         let images = ImageCache::new();
         let resources = Resources::of(doc, &images, &scene.shadows.maps);
         scene.lights = light_descs

@@ -15,7 +15,7 @@ use crate::error::RenderError;
 use crate::scene::Scene;
 use glam::Vec3;
 use lightrig::select::any_matches;
-use lightrig::{Document, Occluder, ShadowDesc, ShadowMethod, ShadowTarget};
+use lightrig::{Document, LightDesc, Occluder, ShadowDesc, ShadowMethod, ShadowTarget};
 use rayon::prelude::*;
 use shadowmap::DepthMap;
 use std::sync::Arc;
@@ -51,17 +51,23 @@ pub struct Shadows {
     pub pass_time: Duration,
 }
 
-/// The shadow pass: for every `[[shadow]]` that some enabled light
-/// references, render its map from its camera (by default the window frame
-/// of the first referencing light that has a shape) with only its casters, in parallel
-/// over rows, through the scene's BVH; or read it from its `file`. Writes
-/// it to `save` when asked.
+/// The shadow pass: for every `[[shadow]]` that some enabled light of
+/// `lights` references (the document's lights and those its mesh files
+/// bring), render its map from its camera (by default the window frame of
+/// the first referencing light that has a shape) with only its casters, by
+/// rasterization ([`render_map`]); or read it from its `file`. Writes it to
+/// `save` when asked.
 ///
 /// # Errors
 /// [`RenderError::Shadow`] naming the file and shadow when a camera is
 /// degenerate, a shapeless light's map has no camera, or a map file is
 /// missing, corrupt or of the wrong size.
-pub fn shadow_pass(scene: &Scene, doc: &Document, file: &str) -> Result<Shadows, RenderError> {
+pub fn shadow_pass(
+    scene: &Scene,
+    doc: &Document,
+    lights: &[LightDesc],
+    file: &str,
+) -> Result<Shadows, RenderError> {
     let start = Instant::now();
     let err = |shadow: &str, what: String| RenderError::Shadow {
         file: file.to_string(),
@@ -89,7 +95,7 @@ pub fn shadow_pass(scene: &Scene, doc: &Document, file: &str) -> Result<Shadows,
         // light has no window a map could cover): fills that share a key's
         // shadow do not take it over by coming first in the file.
         let referencing = || {
-            doc.lights
+            lights
                 .iter()
                 .filter(|l| l.enabled && l.shadows.iter().any(|s| s == &shadow.name))
         };

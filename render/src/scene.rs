@@ -417,6 +417,26 @@ impl Scene {
         })
     }
 
+    /// Where `origin + t · direction` meets triangle `i` (BVH order), by the
+    /// same intersection test [`Scene::intersect`] runs (so a hit found
+    /// another way, e.g. by rasterization, gets the identical `t`):
+    /// `Some(t)` with `t` in `[t_min, t_max]`, `None` when the ray misses
+    /// the triangle or the interval.
+    #[inline]
+    #[must_use]
+    pub fn intersect_triangle(
+        &self,
+        i: u32,
+        origin: Vec3,
+        direction: Vec3,
+        t_min: f32,
+        t_max: f32,
+    ) -> Option<f32> {
+        let ray = Ray::new(origin.into(), direction.into(), t_min, t_max);
+        let t = self.triangles.get(i as usize)?.intersect(&ray);
+        (t.is_finite() && t >= t_min && t <= t_max).then_some(t)
+    }
+
     /// Number of triangles (in BVH order).
     #[must_use]
     pub fn triangle_count(&self) -> usize {

@@ -94,10 +94,37 @@ pub struct RenderArgs {
     #[arg(long, value_name = "X0,Y0,X1,Y1", value_parser = parse_crop)]
     pub crop: Option<Window>,
 
+    /// How camera rays find the surface they see: `raster` projects the
+    /// triangles into each tile and confirms every sample's triangle with
+    /// the exact ray/triangle test (several times faster; the same hits
+    /// except where two surfaces touch), `trace` sends every camera ray
+    /// through the BVH (the reference). Shadows, fog and everything else
+    /// are the same either way.
+    #[arg(long, value_enum, value_name = "MODE", default_value_t = VisibilityArg::Raster)]
+    pub visibility: VisibilityArg,
+
     /// No progress bar and no summary line. (The progress bar is also off
     /// when stderr is not a terminal.)
     #[arg(short, long)]
     pub quiet: bool,
+}
+
+/// `--visibility` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum VisibilityArg {
+    /// Rasterize per tile, confirm by the exact test.
+    Raster,
+    /// Trace every camera ray through the BVH.
+    Trace,
+}
+
+impl From<VisibilityArg> for render::Visibility {
+    fn from(v: VisibilityArg) -> Self {
+        match v {
+            VisibilityArg::Raster => render::Visibility::Raster,
+            VisibilityArg::Trace => render::Visibility::Trace,
+        }
+    }
 }
 
 /// Parses a frame range, `START-END[:STEP]` or `N`.
@@ -208,6 +235,7 @@ fn render_frame(
         threads: args.threads,
         crop: args.crop,
         progress: !args.quiet && std::io::stderr().is_terminal(),
+        visibility: args.visibility.into(),
     };
     let frame = render::render(&scene, &options).map_err(|e| miette!("{e}"))?;
     let writing = Instant::now();
@@ -234,7 +262,7 @@ fn render_frame(
             format!(" (shadow pass {:.3} s)", s.shadow_pass.as_secs_f64())
         };
         eprintln!(
-            "{label}{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s{shadows} on {} threads, {:.2} M camera rays/s, writing {:.3} s, total {:.3} s -> {}",
+            "{label}{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s{shadows} on {} threads, {:.2} M camera rays/s ({:.1} % through the BVH), writing {:.3} s, total {:.3} s -> {}",
             frame.width,
             frame.height,
             r.spp,
@@ -244,6 +272,7 @@ fn render_frame(
             (r.time + s.shadow_pass).as_secs_f64(),
             r.threads,
             r.rays_per_second() / 1e6,
+            100.0 * r.bvh_camera_rays as f64 / r.camera_rays.max(1) as f64,
             writing.as_secs_f64(),
             wall.elapsed().as_secs_f64(),
             output.display(),
@@ -271,6 +300,7 @@ mod tests {
             spp: Some(1),
             threads: 1,
             crop: None,
+            visibility: VisibilityArg::Raster,
             quiet: true,
             frame: None,
             frames: None,

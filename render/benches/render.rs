@@ -51,6 +51,7 @@ fn renders(c: &mut Criterion) {
         threads: 0,
         crop: None,
         progress: false,
+        ..render::RenderOptions::default()
     };
     let mut group = c.benchmark_group("fig02 render, all cores");
     for (w, h, spp) in [(160u32, 120u32, 1u32), (320, 240, 4)] {

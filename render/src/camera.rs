@@ -129,6 +129,30 @@ impl Camera {
         Some((px, py))
     }
 
+    /// World point `p` in view space: its offsets from the camera's origin
+    /// along image right, image up and the view direction (world units).
+    #[inline]
+    pub(crate) fn view_of(&self, p: Vec3) -> Vec3 {
+        let d = p - self.origin;
+        Vec3::new(d.dot(self.right), d.dot(self.up), d.dot(self.forward))
+    }
+
+    /// Whether rays are parallel (orthographic) rather than from one eye.
+    pub(crate) fn is_orthographic(&self) -> bool {
+        self.orthographic
+    }
+
+    /// Half the image width and height on the plane at distance 1
+    /// (perspective) or in world units (orthographic).
+    pub(crate) fn half_extent(&self) -> (f32, f32) {
+        (self.half_width, self.half_height)
+    }
+
+    /// Image size in pixels, as floats.
+    pub(crate) fn size(&self) -> (f32, f32) {
+        (self.width, self.height)
+    }
+
     /// The unit view direction (from `from` toward `to`).
     #[must_use]
     pub fn forward(&self) -> Vec3 {

@@ -91,6 +91,7 @@ pub mod sample;
 pub mod scene;
 pub mod shade;
 pub mod shadow;
+pub mod visible;
 
 pub use camera::Camera;
 pub use error::{RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
@@ -99,3 +100,4 @@ pub use render::{
     render, Frame, LightLayer, RenderOptions, RenderStats, Window, MAX_THREADS, TILE,
 };
 pub use scene::{Scene, SceneStats};
+pub use visible::Visibility;

@@ -147,7 +147,7 @@ fn clip_planes(frame: &Frame, size: u32, perspective: bool) -> Vec<(Vec3, f32)> 
 }
 
 /// Sutherland-Hodgman: the part of a triangle inside every half-space.
-fn clip(tri: &[Vec3; 3], planes: &[(Vec3, f32)]) -> Vec<Vec3> {
+pub(crate) fn clip(tri: &[Vec3; 3], planes: &[(Vec3, f32)]) -> Vec<Vec3> {
     let mut poly: Vec<Vec3> = tri.to_vec();
     for &(a, d) in planes {
         if poly.is_empty() {

@@ -5,6 +5,7 @@ use crate::error::RenderError;
 use crate::sample::{pixel_seed, Filter, Pattern};
 use crate::scene::Scene;
 use crate::shadow::SceneOccluder;
+use crate::visible::{Primary, Visibility, NO_TRIANGLE};
 use glam::Vec3;
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
@@ -61,6 +62,9 @@ pub struct RenderOptions {
     /// Show a progress bar on stderr (indicatif hides it anyway when stderr
     /// is not a terminal).
     pub progress: bool,
+    /// How camera rays find what they see (default: rasterized, confirmed
+    /// by the exact ray/triangle test; see [`Visibility`]).
+    pub visibility: Visibility,
 }
 
 /// One light's layer: its contribution to every pixel of the window.
@@ -77,8 +81,13 @@ pub struct LightLayer {
 pub struct RenderStats {
     /// Samples per pixel.
     pub spp: u32,
-    /// Camera rays traced.
+    /// Camera rays (one per sample).
     pub camera_rays: u64,
+    /// Camera rays that went through the BVH: all of them with
+    /// [`Visibility::Trace`]; with [`Visibility::Raster`] only those whose
+    /// proposed triangle the exact test rejected (samples within
+    /// [`crate::visible::EDGE_SLACK`] of an edge).
+    pub bvh_camera_rays: u64,
     /// Wall time from the first ray to the last pixel.
     pub time: Duration,
     /// Worker threads used.
@@ -142,6 +151,8 @@ pub struct Frame {
 /// One tile's output, row-major over the tile.
 struct Tile {
     window: Window,
+    /// Camera rays of this tile that went through the BVH.
+    bvh_rays: u64,
     beauty: Vec<[f32; 4]>,
     lights: Vec<Vec<Vec3>>,
     depth: Vec<f32>,
@@ -244,20 +255,24 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
         indicatif::ProgressBar::hidden()
     };
     let filter = Filter::new(settings.filter);
-    let ctx = Context {
-        scene,
-        camera,
-        filter,
-        spp: settings.spp,
-        background: settings.background,
-    };
-
     let start = Instant::now();
     let work = || -> Vec<Tile> {
+        // Primary visibility is part of the render (and of its time).
+        let primary = (options.visibility == Visibility::Raster && scene.triangle_count() > 0)
+            .then(|| Primary::new(scene, &camera, window, filter.radius()));
+        let ctx = Context {
+            scene,
+            camera,
+            filter,
+            spp: settings.spp,
+            background: settings.background,
+            primary,
+        };
         tiles
             .par_iter()
-            .map(|t| {
-                let tile = ctx.render_tile(*t);
+            .enumerate()
+            .map(|(i, t)| {
+                let tile = ctx.render_tile(i, *t);
                 bar.inc(1);
                 tile
             })
@@ -298,6 +313,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
         stats: RenderStats {
             spp: settings.spp,
             camera_rays: n as u64 * u64::from(settings.spp),
+            bvh_camera_rays: rendered.iter().map(|t| t.bvh_rays).sum(),
             time,
             threads,
         },
@@ -333,6 +349,8 @@ struct Context<'a> {
     filter: Filter,
     spp: u32,
     background: Vec3,
+    /// Rasterized primary visibility, or `None` to trace every camera ray.
+    primary: Option<Primary>,
 }
 
 /// What a camera sample that hits a surface sees (the light shares are
@@ -345,11 +363,12 @@ struct SurfaceSample {
 }
 
 impl Context<'_> {
-    fn render_tile(&self, window: Window) -> Tile {
+    fn render_tile(&self, index: usize, window: Window) -> Tile {
         let n = window.pixels();
         let nl = self.scene.lights().len();
         let mut tile = Tile {
             window,
+            bvh_rays: 0,
             beauty: Vec::with_capacity(n),
             lights: vec![Vec::with_capacity(n); nl],
             depth: Vec::with_capacity(n),
@@ -360,24 +379,73 @@ impl Context<'_> {
         };
         let mut shares = vec![Vec3::ZERO; nl];
         let mut sums = vec![Vec3::ZERO; nl];
+        // Every sample's offset from its pixel's centre, laid out pixel by
+        // pixel (row-major) and sample by sample: the same positions feed
+        // the raster and the shading, in either visibility mode.
+        let spp = self.spp as usize;
+        let r = self.filter.radius();
+        let mut offsets = Vec::with_capacity(n * spp);
         for y in window.y0..window.y1 {
             for x in window.x0..window.x1 {
-                self.render_pixel(x, y, &mut tile, &mut shares, &mut sums);
+                let pattern = Pattern::new(self.spp, pixel_seed(x, y));
+                for s in 0..self.spp {
+                    let (u, v) = pattern.sample(s);
+                    offsets.push(((2.0 * u - 1.0) * r, (2.0 * v - 1.0) * r));
+                }
+            }
+        }
+        let ids = self.primary.as_ref().map(|primary| {
+            let (mut xs, mut ys) = (Vec::with_capacity(n * spp), Vec::with_capacity(n * spp));
+            let mut k = 0;
+            for y in window.y0..window.y1 {
+                for x in window.x0..window.x1 {
+                    let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
+                    for &(dx, dy) in &offsets[k..k + spp] {
+                        xs.push(cx + dx);
+                        ys.push(cy + dy);
+                    }
+                    k += spp;
+                }
+            }
+            let mut ids = vec![NO_TRIANGLE; n * spp];
+            let mut keys = Vec::new();
+            primary.rasterize(index, window, self.spp, r, &xs, &ys, &mut ids, &mut keys);
+            ids
+        });
+        let mut k = 0;
+        for y in window.y0..window.y1 {
+            for x in window.x0..window.x1 {
+                let proposals = ids.as_ref().map(|ids| &ids[k..k + spp]);
+                self.render_pixel(
+                    x,
+                    y,
+                    &offsets[k..k + spp],
+                    proposals,
+                    &mut tile,
+                    &mut shares,
+                    &mut sums,
+                );
+                k += spp;
             }
         }
         tile
     }
 
+    /// Renders pixel `(x, y)` from its samples' `offsets` (pixels, from its
+    /// centre) and, when visibility is rasterized, each sample's proposed
+    /// triangle.
+    #[allow(clippy::too_many_arguments)]
     fn render_pixel(
         &self,
         x: u32,
         y: u32,
+        offsets: &[(f32, f32)],
+        proposals: Option<&[u32]>,
         tile: &mut Tile,
         shares: &mut [Vec3],
         sums: &mut [Vec3],
     ) {
         let seed = pixel_seed(x, y);
-        let r = self.filter.radius();
         let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
         sums.fill(Vec3::ZERO);
         let mut beauty = Vec3::ZERO;
@@ -386,20 +454,25 @@ impl Context<'_> {
         // The sample nearest the centre supplies depth, normal and id.
         let mut nearest = f32::INFINITY;
         let (mut depth, mut normal, mut id) = (f32::INFINITY, Vec3::ZERO, -1.0f32);
-        let pattern = Pattern::new(self.spp, seed);
         let fog_pattern = self
             .scene
             .fog()
             .map(|_| Pattern::new(self.spp, seed ^ 0x5bd1_e995));
-        for s in 0..self.spp {
-            let (u, v) = pattern.sample(s);
-            let (dx, dy) = ((2.0 * u - 1.0) * r, (2.0 * v - 1.0) * r);
+        for (s, &(dx, dy)) in (0..self.spp).zip(offsets) {
             let w = self.filter.weight(dx, dy);
             // The fog march's offset: a second, decorrelated stratified
             // coordinate of the same deterministic pattern (only drawn when
             // there is fog to march).
             let jitter = fog_pattern.as_ref().map_or(0.0, |p| p.sample(s).0);
-            let (sample, fog) = self.trace(cx + dx, cy + dy, jitter, shares);
+            let proposal = proposals.map(|p| p[s as usize]);
+            let (sample, fog) = self.trace(
+                cx + dx,
+                cy + dy,
+                jitter,
+                proposal,
+                shares,
+                &mut tile.bvh_rays,
+            );
             let d2 = dx * dx + dy * dy;
             fog_sum += w * fog;
             // Light shares (surface light plus each light's fog) add up
@@ -450,19 +523,46 @@ impl Context<'_> {
     /// the hit, writing each light's share (its surface light, dimmed by
     /// fog extinction, plus its fog) into `shares`; returns the surface
     /// sample (`None` on a miss) and the ray's fog alone.
+    ///
+    /// `proposal` is the raster's triangle for the sample (`None` when
+    /// visibility is traced): [`NO_TRIANGLE`] is a miss; a triangle the
+    /// exact ray/triangle test confirms is the hit; one it rejects sends
+    /// the ray through the BVH.
     #[inline]
     fn trace(
         &self,
         px: f32,
         py: f32,
         jitter: f32,
+        proposal: Option<u32>,
         shares: &mut [Vec3],
+        bvh_rays: &mut u64,
     ) -> (Option<SurfaceSample>, Vec3) {
         let ray = self.camera.ray(px, py);
         let scene = self.scene;
         let occ = SceneOccluder::new(scene, scene.shadows());
         shares.fill(Vec3::ZERO);
-        let Some(hit) = scene.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY) else {
+        let mut traced = || {
+            *bvh_rays += 1;
+            scene.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)
+        };
+        let found = match proposal {
+            Some(NO_TRIANGLE) => None,
+            Some(triangle) => {
+                match scene.intersect_triangle(
+                    triangle,
+                    ray.origin,
+                    ray.direction,
+                    0.0,
+                    f32::INFINITY,
+                ) {
+                    Some(t) => Some(crate::scene::Hit { t, triangle }),
+                    None => traced(),
+                }
+            }
+            None => traced(),
+        };
+        let Some(hit) = found else {
             let fog = match scene.fog() {
                 Some(f) => {
                     let t_end = scene.exit_distance(ray.origin, ray.direction);

@@ -19,6 +19,7 @@ fn opts(threads: usize) -> RenderOptions {
         threads,
         crop: None,
         progress: false,
+        ..RenderOptions::default()
     }
 }
 

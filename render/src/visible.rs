@@ -1,0 +1,324 @@
+//! Rasterized primary visibility: which triangle each camera sample sees,
+//! found per tile with a z-buffer instead of a ray through the BVH.
+//!
+//! RenderMan's REYES renderer, which the paper's lights ran in, found
+//! camera visibility by projecting geometry into the image; a ray tracer
+//! spends most of its time (here about 55 % of a camera sample, see
+//! `docs/performance.md`) walking the BVH for rays that all leave one point
+//! in neat rows. This module projects every triangle into the image once
+//! per render, bins it into the render's 32 × 32 tiles, and for each tile
+//! keeps, at each camera sample's exact image position, the nearest
+//! triangle that covers it.
+//!
+//! The raster only **proposes** a triangle; the renderer confirms it with
+//! the tracer's own ray/triangle test ([`Scene::intersect_triangle`]), so a
+//! confirmed sample has the very hit (`t`, triangle, and from them every
+//! shading input) the BVH would have returned. Coverage is conservative:
+//! each edge is pushed out by [`EDGE_SLACK`] pixels, far more than the f32
+//! error of projecting a vertex, so no triangle the tracer would hit is
+//! missed and no crack opens between triangles that share an edge. A
+//! proposal the exact test rejects (a sample within the slack of an edge)
+//! is traced through the BVH instead. What can still differ from a traced
+//! image is the choice between two surfaces at (nearly) the same depth —
+//! where objects touch or interpenetrate — and the grazing hits on
+//! triangles seen exactly edge-on (their plane passes through the eye, so
+//! they cover no area); `render/tests/visibility.rs` measures it (60 dB
+//! PSNR or better, differences only at silhouettes and contacts, as
+//! DECISIONS.md asks).
+//!
+//! Depth is compared by a key linear in image position, exact for planar
+//! triangles: for a perspective camera the reciprocal of the distance along
+//! the sample's (unnormalized) view direction, for an orthographic one the
+//! negated distance from the image plane. Triangles are clipped to the
+//! region camera rays reach (in front of the eye, or beyond the
+//! orthographic image plane) and to the image grown by a margin, so
+//! projected coordinates stay small enough for f32 edge functions.
+
+use crate::camera::Camera;
+use crate::raster::clip;
+use crate::render::{Window, TILE};
+use crate::scene::Scene;
+use glam::{Vec2, Vec3};
+use rayon::prelude::*;
+
+/// How camera rays find the surface they see.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Visibility {
+    /// Project triangles per tile and confirm each sample's nearest
+    /// triangle with the exact ray/triangle test (the default: the same
+    /// hits as [`Visibility::Trace`] except where two surfaces meet, several
+    /// times faster; see the [module docs](self)).
+    #[default]
+    Raster,
+    /// Trace every camera ray through the BVH (the reference path).
+    Trace,
+}
+
+/// How far (pixels) each triangle edge is pushed out before the coverage
+/// test: the raster must never miss a sample the tracer's test would hit.
+/// Projection error is about 1e-7 of the coordinates (~1e-3 px for a
+/// 4k-wide image); samples inside the slack but outside the triangle are
+/// rejected by the exact test and traced.
+pub const EDGE_SLACK: f32 = 0.01;
+
+/// A triangle (or a piece of one, after clipping) in image space.
+#[derive(Clone, Copy)]
+struct ScreenTri {
+    /// Vertices in continuous pixel coordinates.
+    p: [Vec2; 3],
+    /// The depth key `k[0]·x + k[1]·y + k[2]` (larger is nearer).
+    k: [f32; 3],
+    /// The scene triangle (BVH order).
+    triangle: u32,
+}
+
+/// Every triangle binned to the tiles of one render window.
+pub(crate) struct Primary {
+    tris: Vec<ScreenTri>,
+    /// Tile `i`'s triangles are `items[offsets[i]..offsets[i + 1]]`.
+    offsets: Vec<u32>,
+    items: Vec<u32>,
+    /// The value of an empty key slot (nothing nearer can be farther).
+    empty: f32,
+}
+
+/// What the raster proposes for one sample.
+pub(crate) const NO_TRIANGLE: u32 = u32::MAX;
+
+impl Primary {
+    /// Projects and bins every triangle of `scene` for the tiles of
+    /// `window` (row-major, [`TILE`] pixels, as the renderer lays them
+    /// out); `radius` is the pixel filter's half-width (samples of pixel
+    /// `x` lie in `[x + 0.5 − radius, x + 0.5 + radius)`).
+    pub(crate) fn new(scene: &Scene, camera: &Camera, window: Window, radius: f32) -> Self {
+        let ortho = camera.is_orthographic();
+        let (hw, hh) = camera.half_extent();
+        let (w, h) = camera.size();
+        // Clip to the image grown by the filter radius plus a margin.
+        let margin = radius + 4.0;
+        let (gx, gy) = (hw * (1.0 + 2.0 * margin / w), hh * (1.0 + 2.0 * margin / h));
+        let planes: [(Vec3, f32); 5] = if ortho {
+            [
+                (Vec3::new(0.0, 0.0, -1.0), 0.0),
+                (Vec3::new(1.0, 0.0, 0.0), -gx),
+                (Vec3::new(-1.0, 0.0, 0.0), -gx),
+                (Vec3::new(0.0, 1.0, 0.0), -gy),
+                (Vec3::new(0.0, -1.0, 0.0), -gy),
+            ]
+        } else {
+            [
+                (Vec3::new(0.0, 0.0, -1.0), 1e-7),
+                (Vec3::new(1.0, 0.0, -gx), 0.0),
+                (Vec3::new(-1.0, 0.0, -gx), 0.0),
+                (Vec3::new(0.0, 1.0, -gy), 0.0),
+                (Vec3::new(0.0, -1.0, -gy), 0.0),
+            ]
+        };
+        // Image position from view space, and the view-plane coordinates
+        // of an image position: sx = ax·px + bx, sy = ay·py + by.
+        let (ax, bx, ay, by) = (2.0 * hw / w, -hw, -2.0 * hh / h, hh);
+        let to_pixel = |q: Vec3| -> Vec2 {
+            let (sx, sy) = if ortho {
+                (q.x, q.y)
+            } else {
+                (q.x / q.z, q.y / q.z)
+            };
+            Vec2::new((sx - bx) / ax, (sy - by) / ay)
+        };
+        let tris: Vec<ScreenTri> = (0..scene.triangle_count())
+            .into_par_iter()
+            .flat_map_iter(|i| {
+                let (v, _) = scene.triangle(i);
+                let q = v.map(|p| camera.view_of(p));
+                let mut out = Vec::new();
+                let n = (q[1] - q[0]).cross(q[2] - q[0]);
+                // The depth key's plane: perspective 1/s with
+                // s = c / (n · (sx, sy, 1)); orthographic −s with
+                // s = (c − n.x sx − n.y sy) / n.z.
+                let c = n.dot(q[0]);
+                let (num, den) = if ortho {
+                    ([n.x, n.y, -c], n.z)
+                } else {
+                    ([n.x, n.y, n.z], c)
+                };
+                let k = [
+                    num[0] * ax / den,
+                    num[1] * ay / den,
+                    (num[0] * bx + num[1] * by + num[2]) / den,
+                ];
+                if !(k.iter().all(|x| x.is_finite()) && den != 0.0) {
+                    // Edge-on (the plane holds the eye, or is parallel to
+                    // orthographic rays): it covers no area.
+                    return out.into_iter();
+                }
+                let inside = q
+                    .iter()
+                    .all(|p| planes.iter().all(|&(a, d)| a.dot(*p) + d <= 0.0));
+                let mut push = |poly: &[Vec3]| {
+                    for j in 1..poly.len().saturating_sub(1) {
+                        let p = [to_pixel(poly[0]), to_pixel(poly[j]), to_pixel(poly[j + 1])];
+                        if p.iter().all(|p| p.is_finite()) {
+                            out.push(ScreenTri {
+                                p,
+                                k,
+                                triangle: i as u32,
+                            });
+                        }
+                    }
+                };
+                if inside {
+                    push(&q);
+                } else {
+                    push(&clip(&q, &planes));
+                }
+                out.into_iter()
+            })
+            .collect();
+
+        // Bin: count, prefix-sum, fill (each triangle into every tile its
+        // samples' footprint can reach).
+        let tiles_x = window.width().div_ceil(TILE);
+        let tiles_y = window.height().div_ceil(TILE);
+        let ranges: Vec<Option<[u32; 4]>> = tris
+            .par_iter()
+            .map(|t| {
+                pixel_range(t, window, radius).map(|[x0, y0, x1, y1]| {
+                    [
+                        (x0 - window.x0) / TILE,
+                        (y0 - window.y0) / TILE,
+                        (x1 - window.x0) / TILE,
+                        (y1 - window.y0) / TILE,
+                    ]
+                })
+            })
+            .collect();
+        let mut counts = vec![0u32; (tiles_x * tiles_y) as usize + 1];
+        for r in ranges.iter().flatten() {
+            for ty in r[1]..=r[3] {
+                for tx in r[0]..=r[2] {
+                    counts[(ty * tiles_x + tx) as usize + 1] += 1;
+                }
+            }
+        }
+        for i in 1..counts.len() {
+            counts[i] += counts[i - 1];
+        }
+        let offsets = counts;
+        let mut cursor = offsets.clone();
+        let mut items = vec![0u32; *offsets.last().unwrap_or(&0) as usize];
+        for (i, r) in ranges.iter().enumerate() {
+            let Some(r) = r else { continue };
+            for ty in r[1]..=r[3] {
+                for tx in r[0]..=r[2] {
+                    let slot = &mut cursor[(ty * tiles_x + tx) as usize];
+                    items[*slot as usize] = i as u32;
+                    *slot += 1;
+                }
+            }
+        }
+        Self {
+            tris,
+            offsets,
+            items,
+            empty: if ortho { f32::NEG_INFINITY } else { 0.0 },
+        }
+    }
+
+    /// For tile `index` (covering `win`, with `spp` samples per pixel at
+    /// image positions `xs[k], ys[k]`, `k = (row · width + column) · spp +
+    /// s` within the tile), writes into `ids[k]` the nearest triangle that
+    /// (conservatively) covers each sample, or [`NO_TRIANGLE`].
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn rasterize(
+        &self,
+        index: usize,
+        win: Window,
+        spp: u32,
+        radius: f32,
+        xs: &[f32],
+        ys: &[f32],
+        ids: &mut [u32],
+        keys: &mut Vec<f32>,
+    ) {
+        let n = xs.len();
+        ids[..n].fill(NO_TRIANGLE);
+        keys.clear();
+        keys.resize(n, self.empty);
+        let (lo, hi) = (
+            self.offsets[index] as usize,
+            self.offsets[index + 1] as usize,
+        );
+        let tw = win.width() as usize;
+        let spp = spp as usize;
+        for &i in &self.items[lo..hi] {
+            let t = &self.tris[i as usize];
+            let Some(edges) = edges(t) else { continue };
+            let Some([x0, y0, x1, y1]) = pixel_range(t, win, radius) else {
+                continue;
+            };
+            for y in y0..=y1 {
+                let row = (y - win.y0) as usize * tw;
+                let first = (row + (x0 - win.x0) as usize) * spp;
+                let last = (row + (x1 - win.x0) as usize + 1) * spp;
+                for k in first..last {
+                    let (qx, qy) = (xs[k], ys[k]);
+                    let e0 = edges[0][0] * qx + edges[0][1] * qy + edges[0][2];
+                    let e1 = edges[1][0] * qx + edges[1][1] * qy + edges[1][2];
+                    let e2 = edges[2][0] * qx + edges[2][1] * qy + edges[2][2];
+                    if e0.min(e1).min(e2) >= -EDGE_SLACK {
+                        let key = t.k[0] * qx + t.k[1] * qy + t.k[2];
+                        if key > keys[k] {
+                            keys[k] = key;
+                            ids[k] = t.triangle;
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The three edge functions of a projected triangle, each normalized to
+/// pixels and signed positive inside: `e[0]·x + e[1]·y + e[2]` is the
+/// distance of `(x, y)` inside that edge. `None` for a triangle of no area.
+#[inline]
+fn edges(t: &ScreenTri) -> Option<[[f32; 3]; 3]> {
+    let [a, b, c] = t.p;
+    let area = (b - a).perp_dot(c - a);
+    if area == 0.0 || !area.is_finite() {
+        return None;
+    }
+    let sign = area.signum();
+    let mut out = [[0.0f32; 3]; 3];
+    for (e, (p, q)) in out.iter_mut().zip([(a, b), (b, c), (c, a)]) {
+        let d = q - p;
+        let len = d.length();
+        if len == 0.0 {
+            return None;
+        }
+        let s = sign / len;
+        // (q − p) ⊥· (x − p) = d.x (y − p.y) − d.y (x − p.x).
+        *e = [-d.y * s, d.x * s, (d.y * p.x - d.x * p.y) * s];
+    }
+    Some(out)
+}
+
+/// The pixels of `win` (inclusive `[x0, y0, x1, y1]`) whose samples can
+/// fall within [`EDGE_SLACK`] of the triangle.
+#[inline]
+fn pixel_range(t: &ScreenTri, win: Window, radius: f32) -> Option<[u32; 4]> {
+    let lo = t.p[0].min(t.p[1]).min(t.p[2]) - Vec2::splat(EDGE_SLACK + radius + 0.5);
+    let hi = t.p[0].max(t.p[1]).max(t.p[2]) + Vec2::splat(EDGE_SLACK + radius - 0.5);
+    let (x0, y0) = (
+        lo.x.ceil().max(win.x0 as f32),
+        lo.y.ceil().max(win.y0 as f32),
+    );
+    let (x1, y1) = (
+        hi.x.floor().min((win.x1 - 1) as f32),
+        hi.y.floor().min((win.y1 - 1) as f32),
+    );
+    if !(x0 <= x1 && y0 <= y1) {
+        return None;
+    }
+    Some([x0 as u32, y0 as u32, x1 as u32, y1 as u32])
+}

@@ -260,18 +260,19 @@ impl Primary {
                 let row = (y - win.y0) as usize * tw;
                 let first = (row + (x0 - win.x0) as usize) * spp;
                 let last = (row + (x1 - win.x0) as usize + 1) * spp;
-                for k in first..last {
-                    let (qx, qy) = (xs[k], ys[k]);
+                // Branch-free, so the compiler vectorizes the row.
+                let samples = xs[first..last]
+                    .iter()
+                    .zip(&ys[first..last])
+                    .zip(keys[first..last].iter_mut().zip(&mut ids[first..last]));
+                for ((&qx, &qy), (slot, id)) in samples {
                     let e0 = edges[0][0] * qx + edges[0][1] * qy + edges[0][2];
                     let e1 = edges[1][0] * qx + edges[1][1] * qy + edges[1][2];
                     let e2 = edges[2][0] * qx + edges[2][1] * qy + edges[2][2];
-                    if e0.min(e1).min(e2) >= -EDGE_SLACK {
-                        let key = t.k[0] * qx + t.k[1] * qy + t.k[2];
-                        if key > keys[k] {
-                            keys[k] = key;
-                            ids[k] = t.triangle;
-                        }
-                    }
+                    let key = t.k[0] * qx + t.k[1] * qy + t.k[2];
+                    let take = (e0.min(e1).min(e2) >= -EDGE_SLACK) & (key > *slot);
+                    *slot = if take { key } else { *slot };
+                    *id = if take { t.triangle } else { *id };
                 }
             }
         }

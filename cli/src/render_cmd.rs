@@ -261,8 +261,13 @@ fn render_frame(
         } else {
             format!(" (shadow pass {:.3} s)", s.shadow_pass.as_secs_f64())
         };
+        let setup = if r.visibility_setup < std::time::Duration::from_micros(500) {
+            String::new()
+        } else {
+            format!(" (raster set-up {:.3} s)", r.visibility_setup.as_secs_f64())
+        };
         eprintln!(
-            "{label}{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s{shadows} on {} threads, {:.2} M camera rays/s ({:.1} % through the BVH), writing {:.3} s, total {:.3} s -> {}",
+            "{label}{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s{shadows}{setup} on {} threads, {:.2} M camera rays/s ({:.1} % through the BVH), writing {:.3} s, total {:.3} s -> {}",
             frame.width,
             frame.height,
             r.spp,

@@ -50,13 +50,24 @@ pub(crate) fn depth_map(scene: &Scene, frame: &Frame, size: u32, casters: &[bool
             if casters.get(object as usize).copied().unwrap_or(false) {
                 let l = v.map(|p| frame.to_local(p));
                 let n = (l[1] - l[0]).cross(l[2] - l[0]);
-                if n.length_squared() > 0.0 && n.is_finite() {
+                let beyond = |&(a, d): &(Vec3, f32)| l.iter().all(|p| a.dot(*p) + d > 0.0);
+                if n.length_squared() > 0.0 && n.is_finite() && !planes.iter().any(beyond) {
                     let c = n.dot(l[0]);
-                    let poly = clip(&l, &planes);
-                    for k in 1..poly.len().saturating_sub(1) {
-                        let tri = [poly[0], poly[k], poly[k + 1]];
-                        if let Some(p) = project(frame, size, tri) {
+                    let inside = l
+                        .iter()
+                        .all(|p| planes.iter().all(|&(a, d)| a.dot(*p) + d <= 0.0));
+                    if inside {
+                        // The common case: no clipping, one allocation.
+                        if let Some(p) = project(frame, size, l) {
                             out.push(Projected { p, n, c });
+                        }
+                    } else {
+                        let poly = clip(&l, &planes);
+                        for k in 1..poly.len().saturating_sub(1) {
+                            let tri = [poly[0], poly[k], poly[k + 1]];
+                            if let Some(p) = project(frame, size, tri) {
+                                out.push(Projected { p, n, c });
+                            }
                         }
                     }
                 }

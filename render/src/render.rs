@@ -88,8 +88,12 @@ pub struct RenderStats {
     /// proposed triangle the exact test rejected (samples within
     /// [`crate::visible::EDGE_SLACK`] of an edge).
     pub bvh_camera_rays: u64,
-    /// Wall time from the first ray to the last pixel.
+    /// Wall time from the first ray to the last pixel (the visibility
+    /// set-up included).
     pub time: Duration,
+    /// Wall time of projecting and binning the triangles for rasterized
+    /// visibility (zero when traced).
+    pub visibility_setup: Duration,
     /// Worker threads used.
     pub threads: usize,
 }
@@ -256,10 +260,12 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
     };
     let filter = Filter::new(settings.filter);
     let start = Instant::now();
-    let work = || -> Vec<Tile> {
+    let mut visibility_setup = Duration::ZERO;
+    let mut work = || -> Vec<Tile> {
         // Primary visibility is part of the render (and of its time).
         let primary = (options.visibility == Visibility::Raster && scene.triangle_count() > 0)
             .then(|| Primary::new(scene, &camera, window, filter.radius()));
+        visibility_setup = start.elapsed();
         let ctx = Context {
             scene,
             camera,
@@ -315,6 +321,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
             camera_rays: n as u64 * u64::from(settings.spp),
             bvh_camera_rays: rendered.iter().map(|t| t.bvh_rays).sum(),
             time,
+            visibility_setup,
             threads,
         },
     };

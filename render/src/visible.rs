@@ -125,12 +125,14 @@ impl Primary {
             };
             Vec2::new((sx - bx) / ax, (sy - by) / ay)
         };
+        // At most 3 + 5 vertices after clipping by 5 planes: 6 triangles,
+        // kept on the stack (no allocation in the common, unclipped case).
         let tris: Vec<ScreenTri> = (0..scene.triangle_count())
             .into_par_iter()
             .flat_map_iter(|i| {
                 let (v, _) = scene.triangle(i);
                 let q = v.map(|p| camera.view_of(p));
-                let mut out = Vec::new();
+                let mut out: [Option<ScreenTri>; 6] = [None; 6];
                 let n = (q[1] - q[0]).cross(q[2] - q[0]);
                 // The depth key's plane: perspective 1/s with
                 // s = c / (n · (sx, sy, 1)); orthographic −s with
@@ -146,19 +148,26 @@ impl Primary {
                     num[1] * ay / den,
                     (num[0] * bx + num[1] * by + num[2]) / den,
                 ];
-                if !(k.iter().all(|x| x.is_finite()) && den != 0.0) {
-                    // Edge-on (the plane holds the eye, or is parallel to
-                    // orthographic rays): it covers no area.
-                    return out.into_iter();
+                let beyond = |&(a, d): &(Vec3, f32)| q.iter().all(|p| a.dot(*p) + d > 0.0);
+                // Edge-on (the plane holds the eye, or is parallel to
+                // orthographic rays: it covers no area), or wholly beyond
+                // one clip plane.
+                if !(k.iter().all(|x| x.is_finite()) && den != 0.0) || planes.iter().any(beyond) {
+                    return out.into_iter().flatten();
                 }
                 let inside = q
                     .iter()
                     .all(|p| planes.iter().all(|&(a, d)| a.dot(*p) + d <= 0.0));
                 let mut push = |poly: &[Vec3]| {
-                    for j in 1..poly.len().saturating_sub(1) {
-                        let p = [to_pixel(poly[0]), to_pixel(poly[j]), to_pixel(poly[j + 1])];
+                    let fan = poly.len().saturating_sub(2).min(out.len());
+                    for (j, slot) in out.iter_mut().enumerate().take(fan) {
+                        let p = [
+                            to_pixel(poly[0]),
+                            to_pixel(poly[j + 1]),
+                            to_pixel(poly[j + 2]),
+                        ];
                         if p.iter().all(|p| p.is_finite()) {
-                            out.push(ScreenTri {
+                            *slot = Some(ScreenTri {
                                 p,
                                 k,
                                 triangle: i as u32,
@@ -171,7 +180,7 @@ impl Primary {
                 } else {
                     push(&clip(&q, &planes));
                 }
-                out.into_iter()
+                out.into_iter().flatten()
             })
             .collect();
 

@@ -1,7 +1,8 @@
 //! The renderer's hot paths on the Fig. 2 scene of primitives (no fog, no
 //! shadows): building the scene and its BVH, closest-hit camera rays alone
 //! (one thread, the BVH's speed), and whole renders at a small size (every
-//! core: sampling, shading under three lights, AOVs).
+//! core: sampling, shading under three lights, AOVs), with camera
+//! visibility rasterized (the default) and traced.
 //!
 //! ```text
 //! cargo bench -p render --bench render
@@ -57,9 +58,20 @@ fn renders(c: &mut Criterion) {
     for (w, h, spp) in [(160u32, 120u32, 1u32), (320, 240, 4)] {
         let scene = render::Scene::from_document(&fig02::fig02(w, h, spp)).unwrap();
         group.throughput(Throughput::Elements(u64::from(w * h * spp)));
-        group.bench_function(format!("{w}x{h} {spp} spp (camera rays)"), |b| {
-            b.iter(|| black_box(render::render(&scene, &options).unwrap()))
-        });
+        // The default (rasterized camera visibility) and the traced
+        // reference, side by side.
+        for (label, visibility) in [
+            ("raster", render::Visibility::Raster),
+            ("trace", render::Visibility::Trace),
+        ] {
+            let options = render::RenderOptions {
+                visibility,
+                ..options.clone()
+            };
+            group.bench_function(format!("{w}x{h} {spp} spp {label} (camera rays)"), |b| {
+                b.iter(|| black_box(render::render(&scene, &options).unwrap()))
+            });
+        }
     }
     group.finish();
 }

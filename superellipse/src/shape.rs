@@ -76,7 +76,36 @@ pub struct Superellipse {
     edges: Edges,
     roundness: f32,
     curve: EdgeCurve,
+    /// Precomputed by [`Superellipse::new`] for the exact early answers of
+    /// [`Superellipse::clip`] (functions of the fields above, so they do not
+    /// change what equality means).
+    quick: Quick,
 }
+
+/// What [`Superellipse::clip`] decides most points with, without a
+/// division: the outer radii of the `x >= 0, y >= 0` and `x < 0, y < 0`
+/// sides and the reciprocals of every radius (`+inf` for a zero inner
+/// radius, which the tests then never pass).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Quick {
+    /// `(width + left, height + top)`.
+    outer_pos: Vec2,
+    /// `(width + right, height + bottom)`.
+    outer_neg: Vec2,
+    /// `1 / outer_pos`.
+    inv_outer_pos: Vec2,
+    /// `1 / outer_neg`.
+    inv_outer_neg: Vec2,
+    /// `1 / (width, height)`.
+    inv_inner: Vec2,
+}
+
+/// The margin, on the squared ellipse norm, by which the quick tests of
+/// [`Superellipse::clip`] stay away from the inner and outer curves: far
+/// more than the few ulps by which the reciprocal products differ from the
+/// quotients of [`soft_clip`], so that a point they decide gets exactly
+/// the value the full computation gives.
+const QUICK_MARGIN: f32 = 1e-5;
 
 impl Superellipse {
     /// A superellipse with inner radii `width` (x) and `height` (y), soft
@@ -128,12 +157,21 @@ impl Superellipse {
                 return Err(ShapeError::Outer { side, value });
             }
         }
+        let outer_pos = Vec2::new(width + edges.left, height + edges.top);
+        let outer_neg = Vec2::new(width + edges.right, height + edges.bottom);
         Ok(Superellipse {
             width,
             height,
             edges,
             roundness,
             curve,
+            quick: Quick {
+                outer_pos,
+                outer_neg,
+                inv_outer_pos: outer_pos.recip(),
+                inv_outer_neg: outer_neg.recip(),
+                inv_inner: Vec2::new(width, height).recip(),
+            },
         })
     }
 
@@ -219,16 +257,67 @@ impl Superellipse {
     /// where the edges change: on an axis the other axis's edge has no
     /// influence. Symmetric in the sign of x and y when the edges are.
     /// A NaN coordinate gives NaN.
+    ///
+    /// The result is bit for bit [`soft_clip`]'s (property test
+    /// `quick::clip_is_soft_clip`); most points are decided before it, with
+    /// no division: outside the outer curve's bounding rectangle (0 for
+    /// every roundness), and for the ellipse (`d = 1`) clearly outside the
+    /// outer or inside the inner ellipse by their squared norms from
+    /// precomputed reciprocals, for the rectangle (`d = 0`) inside the
+    /// inner one, and for other roundnesses well inside the inner curve
+    /// (the same bound as [`soft_clip`]'s own early answer).
     #[inline]
     #[must_use]
     pub fn clip(&self, p: Vec2) -> f32 {
-        soft_clip(
-            p,
-            self.inner(),
-            self.outer_for(p),
-            self.roundness,
-            self.curve,
-        )
+        let q = &self.quick;
+        let x = p.x.abs();
+        let y = p.y.abs();
+        // The same sides as `outer_for` (−0 counts as positive).
+        let (outer_x, inv_outer_x) = if p.x >= 0.0 {
+            (q.outer_pos.x, q.inv_outer_pos.x)
+        } else {
+            (q.outer_neg.x, q.inv_outer_neg.x)
+        };
+        let (outer_y, inv_outer_y) = if p.y >= 0.0 {
+            (q.outer_pos.y, q.inv_outer_pos.y)
+        } else {
+            (q.outer_neg.y, q.inv_outer_neg.y)
+        };
+        // Beyond the outer radius on either axis: `soft_clip` answers 0
+        // for every roundness (for d > 0, the ratio on that axis is >= 1, so
+        // the major coordinate is at least its outer radius; for d = 0, that
+        // axis's step is 1).
+        if x >= outer_x || y >= outer_y {
+            return 0.0;
+        }
+        let d = self.roundness;
+        if d == 1.0 {
+            let (u, v) = (x * inv_outer_x, y * inv_outer_y);
+            if u * u + v * v > 1.0 + QUICK_MARGIN {
+                return 0.0;
+            }
+            let (u, v) = (x * q.inv_inner.x, y * q.inv_inner.y);
+            if u * u + v * v < 1.0 - QUICK_MARGIN {
+                return 1.0;
+            }
+            if !(x.is_nan() || y.is_nan()) {
+                return ellipse_edge(x, y, self.inner(), Vec2::new(outer_x, outer_y), self.curve);
+            }
+        } else if d == 0.0 {
+            if x < self.width && y < self.height {
+                return 1.0;
+            }
+        } else {
+            // soft_clip's early answer is `m (1 + 0.415 d) < 0.999`, with m
+            // the larger quotient; the products are within 2 ulps of them.
+            // (Both ratios are tested, rather than their max, so that a NaN
+            // fails.)
+            let k = 1.0 + 0.415 * d;
+            if x * q.inv_inner.x * k < 0.998 && y * q.inv_inner.y * k < 0.998 {
+                return 1.0;
+            }
+        }
+        slow_clip(p, self.inner(), Vec2::new(outer_x, outer_y), d, self.curve)
     }
 
     /// How far `p` is from the centre toward the outer curve: 0 at the
@@ -257,6 +346,61 @@ impl Superellipse {
     pub fn outer_ray_param(&self, p: Vec2) -> f32 {
         1.0 / self.radial(p)
     }
+}
+
+/// [`soft_clip`] for the ellipse (`d = 1`), for a first-quadrant point
+/// `(x, y)` inside the outer radii's rectangle (`0 <= x < outer.x`, `0 <= y
+/// < outer.y`) of a valid [`Superellipse`] (`inner >= 0`, `outer > 0`,
+/// finite): the same operations in the same order, so the same bits, with
+/// the four axis quotients in one vector division and the two rounding
+/// factors' in another, and without the checks the caller has made.
+#[inline(never)]
+fn ellipse_edge(x: f32, y: f32, inner: Vec2, outer: Vec2, curve: EdgeCurve) -> f32 {
+    use glam::Vec4;
+    // The gauges' ratios x / A, y / B, x / a, y / b, with 0 / 0 taken as 0
+    // (a zero inner radius under a zero coordinate; 0 / A is 0 anyway).
+    let coords = Vec4::new(x, y, x, y);
+    let q = coords / Vec4::new(outer.x, outer.y, inner.x, inner.y);
+    let q = Vec4::select(coords.cmpeq(Vec4::ZERO), Vec4::ZERO, q);
+    let [u, v, ui, vi] = q.to_array();
+    if x == 0.0 && y == 0.0 {
+        return 1.0;
+    }
+    // Ties go to y, as in the gauge.
+    let outer_y_major = v >= u;
+    let inner_y_major = vi >= ui;
+    let (mo, so) = if outer_y_major { (v, u) } else { (u, v) };
+    let (mi, si) = if inner_y_major { (vi, ui) } else { (ui, vi) };
+    let (c, outer_major, inner_major) = if outer_y_major {
+        (y, outer.y, inner.y)
+    } else {
+        (x, outer.x, inner.x)
+    };
+    // soft_clip's early answer (its other one, c >= the outer radius, the
+    // caller has excluded).
+    if mi * (1.0 + 0.415 * 1.0f32) < 0.999 {
+        return 1.0;
+    }
+    // The rounding factors sqrt(1 + (s/m)^2), 1 where m is 0 or +inf.
+    let proper = |m: f32| m > 0.0 && m < f32::INFINITY;
+    let t = Vec4::new(so, si, 0.0, 0.0) / Vec4::new(mo, mi, 1.0, 1.0);
+    let g = (Vec4::ONE + t * t).sqrt();
+    let g_o = if proper(mo) { g.x } else { 1.0 };
+    let g_i = if proper(mi) { g.y } else { 1.0 };
+    // far = A_major / g_o; near = a_major / g_i on the same major axis,
+    // else c / (m_i g_i).
+    let same = inner_y_major == outer_y_major;
+    let num = Vec4::new(outer_major, if same { inner_major } else { c }, 0.0, 0.0);
+    let den = Vec4::new(g_o, if same { g_i } else { mi * g_i }, 1.0, 1.0);
+    let r = num / den;
+    1.0 - curve.step(r.y, r.x, c)
+}
+
+/// [`soft_clip`] itself, out of line so that the quick tests of
+/// [`Superellipse::clip`] stay small enough to inline.
+#[inline(never)]
+fn slow_clip(p: Vec2, inner: Vec2, outer: Vec2, d: f32, curve: EdgeCurve) -> f32 {
+    soft_clip(p, inner, outer, d, curve)
 }
 
 #[cfg(test)]

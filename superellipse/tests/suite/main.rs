@@ -7,4 +7,5 @@ mod asymmetric;
 mod bounds;
 mod continuity;
 mod limits;
+mod quick;
 mod reference;

@@ -1,0 +1,89 @@
+//! `Superellipse::clip` decides most points before, and instead of, the
+//! straightforward `soft_clip`; it must give the same bits everywhere.
+
+use glam::Vec2;
+use proptest::prelude::*;
+use superellipse::{soft_clip, Superellipse};
+
+use crate::common::{curve, curve_point, edges, roundness, shape, signs};
+
+/// `soft_clip` with the outer radii of `p`'s quadrant: the reference.
+fn reference(s: &Superellipse, p: Vec2) -> f32 {
+    soft_clip(p, s.inner(), s.outer_for(p), s.roundness(), s.curve())
+}
+
+/// Shapes with zero inner radii too (a segment or a point inside the
+/// edge), which the quick tests must leave to the full computation.
+fn any_shape() -> impl Strategy<Value = Superellipse> {
+    prop_oneof![
+        4 => shape(),
+        1 => (
+            prop_oneof![Just(0.0f32), 0.05f32..5.0],
+            prop_oneof![Just(0.0f32), 0.05f32..5.0],
+            edges(),
+            roundness(),
+            curve()
+        )
+            .prop_filter_map("outer radius zero", |(w, h, e, d, c)| {
+                Superellipse::new(w, h, e, d, c).ok()
+            }),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4096))]
+
+    /// Anywhere, and in particular near the inner and outer curves, where
+    /// the quick tests' margin matters, and on the axes.
+    #[test]
+    fn clip_is_soft_clip(
+        s in any_shape(),
+        sign in signs(),
+        phi in 0.0f32..=std::f32::consts::FRAC_PI_2,
+        lambda in prop_oneof![
+            0.0f32..2.0,
+            0.999f32..1.001,
+            0.99999f32..1.00001,
+        ],
+        on_outer in any::<bool>(),
+        axis in 0u8..4,
+        xy in (-10.0f32..10.0, -10.0f32..10.0),
+    ) {
+        let radii = if on_outer { s.outer_for(sign) } else { s.inner() };
+        let on = sign * curve_point(radii.x, radii.y, s.roundness(), phi) * lambda;
+        let p = match axis {
+            0 => on,
+            1 => Vec2::new(on.x, 0.0),
+            2 => Vec2::new(0.0, on.y),
+            _ => Vec2::new(xy.0, xy.1),
+        };
+        let (fast, slow) = (s.clip(p), reference(&s, p));
+        prop_assert_eq!(fast.to_bits(), slow.to_bits(), "at {} for {:?}: {} vs {}", p, s, fast, slow);
+    }
+}
+
+#[test]
+fn special_points_are_soft_clip() {
+    let nan = f32::NAN;
+    let inf = f32::INFINITY;
+    for d in [0.0, 0.3, 1.0] {
+        for (w, h) in [(1.0, 0.5), (0.0, 0.5), (1.0, 0.0), (0.0, 0.0)] {
+            let e = superellipse::Edges::uniform(0.25);
+            let s = Superellipse::new(w, h, e, d, superellipse::EdgeCurve::Smoothstep).unwrap();
+            for p in [
+                Vec2::ZERO,
+                Vec2::new(-0.0, 0.0),
+                Vec2::new(0.0, 0.3),
+                Vec2::new(0.3, 0.0),
+                Vec2::new(nan, 0.0),
+                Vec2::new(0.1, nan),
+                Vec2::new(inf, 0.0),
+                Vec2::new(-inf, 0.1),
+                Vec2::new(1.1, 0.6),
+            ] {
+                let (fast, slow) = (s.clip(p), reference(&s, p));
+                assert_eq!(fast.to_bits(), slow.to_bits(), "{p} {s:?}");
+            }
+        }
+    }
+}

@@ -1,14 +1,19 @@
 //! Cost per light evaluation (section 3: a feature that is off costs
-//! nothing): a plain cone, a light with every feature of the model on, and
-//! a light whose features are present but disabled.
+//! nothing): a plain cone, a light with every feature of the model on, the
+//! light of issue 10's second target (shape, cutoff, two blockers, a cookie
+//! and a shadow-map lookup), and a light whose features are present but
+//! disabled.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use glam::{Vec2, Vec3};
 use lightrig::{
-    BlockerDesc, BlockerParams, CutParams, Light, LightDesc, LightParams, Placement, ShapeParams,
-    SideEdges,
+    BlockerDesc, BlockerParams, Channel, ColorSpace, CutParams, ImageCache, Light, LightDesc,
+    LightParams, Placement, Resources, ShadowDesc, ShadowMethod, ShapeParams, SideEdges,
+    TextureDesc, TextureKind, Wrap,
 };
+use shadowmap::DepthMap;
 use std::hint::black_box;
+use std::sync::Arc;
 
 fn points(n: usize) -> Vec<Vec3> {
     // Fixed-seed xorshift: the same points every run.
@@ -60,6 +65,97 @@ fn cards() -> Vec<BlockerDesc> {
             },
         })
         .collect()
+}
+
+/// Issue 10's second light: a shape, a cutoff, the two cards, a 64 × 64
+/// cookie (a checkerboard of 8-texel squares, luminance) and a 256 × 256
+/// shadow map read with one bilinear tap (an occluder over a quarter of
+/// the window). The temporary directory holds the cookie's file.
+fn issue10(blockers: &[BlockerDesc]) -> (Light, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("checker.png");
+    image::GrayImage::from_fn(64, 64, |x, y| {
+        image::Luma([if (x / 8 + y / 8) % 2 == 0 { 255 } else { 64 }])
+    })
+    .save(&file)
+    .unwrap();
+    let textures = [TextureDesc {
+        name: "checker".into(),
+        kind: TextureKind::Cookie {
+            file,
+            channel: Channel::Luminance,
+            invert: false,
+        },
+        frame: None,
+        intensity: 1.0,
+        wrap: Wrap::Black,
+        scale: Vec2::ONE,
+        offset: Vec2::ZERO,
+        near_blur: 0.0,
+        far_blur: 0.0,
+        near_depth: 0.0,
+        far_depth: 10.0,
+        color_space: ColorSpace::Auto,
+    }];
+    let shadows = [ShadowDesc {
+        name: "key".into(),
+        method: ShadowMethod::Map {
+            resolution: 256,
+            blur: 0.0,
+            samples: 1,
+            bias: 0.01,
+            slope_bias: 0.0,
+            file: None,
+            save: None,
+        },
+        camera: None,
+        density: 1.0,
+        color: Vec3::ZERO,
+        include: vec!["*".into()],
+        exclude: vec![],
+    }];
+    let mut d = desc(
+        LightParams {
+            shape: Some(ShapeParams {
+                width: 0.6,
+                height: 0.4,
+                edges: SideEdges::symmetric(0.1, 0.1),
+                ..ShapeParams::default()
+            }),
+            cut: CutParams {
+                cutoff: Some(6.0),
+                cutoff_edge: 1.0,
+                ..CutParams::default()
+            },
+            ..LightParams::default()
+        },
+        vec!["card0".into(), "card1".into()],
+    );
+    d.textures = vec!["checker".into()];
+    d.shadows = vec!["key".into()];
+    let frame = lightrig::window_frame(&d).unwrap();
+    let map = DepthMap::from_fn(frame, 256, 256, |x, y| {
+        if x < 128 && y < 128 {
+            3.0
+        } else {
+            f32::INFINITY
+        }
+    })
+    .unwrap();
+    let maps = [Some(Arc::new(map))];
+    let cache = ImageCache::new();
+    let light = Light::compile_with(
+        &d,
+        &Resources {
+            blockers,
+            textures: &textures,
+            shadows: &shadows,
+            maps: &maps,
+            images: Some(&cache),
+        },
+    )
+    .unwrap();
+    (light, dir)
 }
 
 fn bench(c: &mut Criterion) {
@@ -120,12 +216,15 @@ fn bench(c: &mut Criterion) {
     )
     .unwrap();
     assert_eq!(off.stage_count(), plain.stage_count());
+    let (issue10, _dir) = issue10(&blockers);
+    assert_eq!(issue10.stage_count(), 6);
 
     let mut g = c.benchmark_group("illuminate");
     g.throughput(criterion::Throughput::Elements(pts.len() as u64));
     for (name, light) in [
         ("plain_cone", &plain),
         ("every_feature", &full),
+        ("issue10_features", &issue10),
         ("features_off", &off),
     ] {
         g.bench_function(name, |b| {

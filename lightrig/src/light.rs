@@ -223,12 +223,19 @@ impl Shape {
             return 0.0;
         }
         if self.truncated {
-            let offset = Vec2::new(l.x, l.y) - l.z * self.shear;
-            let (inner, outer) = self.radii_at(l.z, offset);
-            superellipse::soft_clip(offset.abs(), inner, outer, self.roundness, self.curve)
+            self.truncated_clip(l)
         } else {
             self.unit.clip(Vec2::new(l.x, l.y) / l.z - self.shear)
         }
+    }
+
+    /// The clip of a truncated pyramid (a lamp face), whose radii depend on
+    /// z (out of line: the common shape is the plain pyramid).
+    #[inline(never)]
+    fn truncated_clip(&self, l: Vec3) -> f32 {
+        let offset = Vec2::new(l.x, l.y) - l.z * self.shear;
+        let (inner, outer) = self.radii_at(l.z, offset);
+        superellipse::soft_clip(offset.abs(), inner, outer, self.roundness, self.curve)
     }
 
     /// `(rho, r)` at light-space point `l` (z > 0): rho the distance from
@@ -422,6 +429,43 @@ pub struct Light {
     shape: Option<Shape>,
     blockers: Vec<Blocker>,
     stages: Vec<Stage>,
+    /// `stages` laid out for [`Light::illuminate`].
+    kernel: Kernel,
+}
+
+/// The compiled stages laid out for the hot path, in the same order as
+/// `Light::stages` (Fig. 24's): the cut, the shape (`Light::shape`) and the
+/// blockers (`Light::blockers`) are tested inline, the textures and shadows
+/// (the `middle`) dispatched, the falloff and the beam inline again. So a
+/// light pays a branch per feature it does not use, and nothing else.
+#[derive(Clone, Debug, Default)]
+struct Kernel {
+    /// The cuton/cutoff stage, if any.
+    cut: Option<CutOnOff>,
+    /// Cookies, slides, noise and shadows, in their stage order.
+    middle: Vec<Stage>,
+    /// The distance falloff, if any.
+    falloff: Option<DistanceFalloff>,
+    /// The beam exponent n > 0, if any.
+    beam: Option<f32>,
+}
+
+impl Kernel {
+    /// The layout of `stages`, which must be in the order `compile_with`
+    /// builds them.
+    fn new(stages: &[Stage]) -> Self {
+        let mut k = Kernel::default();
+        for stage in stages {
+            match stage {
+                Stage::Cut(c) => k.cut = Some(*c),
+                Stage::Shape | Stage::Blocker(_) => {}
+                Stage::Falloff(f) => k.falloff = Some(*f),
+                Stage::Beam(n) => k.beam = Some(*n),
+                s => k.middle.push(s.clone()),
+            }
+        }
+        k
+    }
 }
 
 impl Light {
@@ -566,6 +610,7 @@ impl Light {
             ultraviolet: p.ultraviolet * p.intensity,
             shape,
             blockers: compiled_blockers,
+            kernel: Kernel::new(&stages),
             stages,
         };
 
@@ -642,24 +687,38 @@ impl Light {
         if !self.enabled {
             return None;
         }
+        // The stages of `self.stages` in their order, laid out by
+        // `Kernel`; after each one, nothing arrives once the attenuation or
+        // every channel of the filter is 0. (A stage that leaves one of
+        // them alone need not test it again.)
+        let k = &self.kernel;
         let l = self.frame.to_local(p);
         let mut atten = 1.0f32;
         let mut filter = Vec3::ONE;
-        for stage in &self.stages {
-            match stage {
-                Stage::Cut(c) => atten *= c.eval(l.z),
-                Stage::Shape => atten *= self.shape_factor(l),
-                Stage::Blocker(i) => filter *= self.blockers[*i].factor(p),
-                Stage::Cookie(c) => atten *= c.factor(p, &self.frame),
-                Stage::Slide(s) => filter *= s.filter(p, &self.frame),
-                Stage::Noise(n, k) => filter *= mix(n.factor(p, &self.frame), *k),
-                Stage::ShadowMap(m) if FOG => filter *= m.fog_factor(p),
-                Stage::ShadowMap(m) => filter *= m.factor(p),
-                Stage::ShadowRay(r) => filter *= r.factor(p, occ),
-                Stage::Falloff(f) => atten *= f.factor(self.falloff_distance(l)),
-                Stage::Beam(n) => atten *= self.beam_factor(l, *n),
+        if let Some(c) = &k.cut {
+            atten *= c.eval(l.z);
+            if atten <= 0.0 {
+                return None;
             }
-            if atten <= 0.0 || filter.max_element() <= 0.0 {
+        }
+        if let Some(s) = &self.shape {
+            atten *= s.clip(l);
+            if atten <= 0.0 {
+                return None;
+            }
+        }
+        if !(self.blockers.is_empty() && k.middle.is_empty()) {
+            (atten, filter) = self.filter_stages::<FOG, O>(p, occ, atten)?;
+        }
+        if let Some(f) = &k.falloff {
+            atten *= falloff_factor(f, self.falloff_distance(l));
+            if atten <= 0.0 {
+                return None;
+            }
+        }
+        if let Some(n) = k.beam {
+            atten *= self.beam_factor_outlined(l, n);
+            if atten <= 0.0 {
                 return None;
             }
         }
@@ -676,6 +735,52 @@ impl Light {
             to_light,
             distance,
         })
+    }
+
+    /// The blockers, then the middle stages (cookies, slides, noise,
+    /// shadows) of [`Light::evaluate`], starting from attenuation `atten`
+    /// and a filter of 1: the new attenuation and filter, or `None` as soon
+    /// as either reaches 0. Out of line, so that a light without them does
+    /// not carry their code (or its registers) in its hot path.
+    #[inline(never)]
+    fn filter_stages<const FOG: bool, O: Occluder + ?Sized>(
+        &self,
+        p: Vec3,
+        occ: &O,
+        mut atten: f32,
+    ) -> Option<(f32, Vec3)> {
+        let mut filter = Vec3::ONE;
+        for b in &self.blockers {
+            filter *= b.factor(p);
+            if filter.max_element() <= 0.0 {
+                return None;
+            }
+        }
+        for stage in &self.kernel.middle {
+            match stage {
+                Stage::Cookie(c) => atten *= c.factor(p, &self.frame),
+                Stage::Slide(s) => filter *= s.filter(p, &self.frame),
+                Stage::Noise(n, k) => filter *= mix(n.factor(p, &self.frame), *k),
+                Stage::ShadowMap(m) if FOG => filter *= m.fog_factor(p),
+                Stage::ShadowMap(m) => filter *= m.factor(p),
+                Stage::ShadowRay(r) => filter *= r.factor(p, occ),
+                Stage::Cut(_)
+                | Stage::Shape
+                | Stage::Blocker(_)
+                | Stage::Falloff(_)
+                | Stage::Beam(_) => {}
+            }
+            if atten <= 0.0 || filter.max_element() <= 0.0 {
+                return None;
+            }
+        }
+        Some((atten, filter))
+    }
+
+    /// [`Light::beam_factor`], out of line (see [`Light::filter_stages`]).
+    #[inline(never)]
+    fn beam_factor_outlined(&self, l: Vec3, n: f32) -> f32 {
+        self.beam_factor(l, n)
     }
 
     /// Every factor at world point `p`, each computed on its own, and what
@@ -880,6 +985,12 @@ fn check_nonneg(light: &str, key: &str, v: f32) -> Result<(), LightError> {
             what: format!("`{key}` must be finite and >= 0, got {v}"),
         })
     }
+}
+
+/// [`DistanceFalloff::factor`], out of line (see `Light::filter_stages`).
+#[inline(never)]
+fn falloff_factor(f: &DistanceFalloff, d: f32) -> f32 {
+    f.factor(d)
 }
 
 /// Mixes a factor toward 1 by `intensity` in [0, 1].

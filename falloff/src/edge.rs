@@ -112,6 +112,21 @@ impl EdgeCurve {
     }
 }
 
+impl EdgeCurve {
+    /// [`EdgeCurve::step`] inside its ramp: for finite `a < b` and `a <=
+    /// x < b`, the same value (bit for bit; property test
+    /// `edge::step_between_is_step`), without the tests and clamps for the
+    /// ends, infinite ends and NaN. Outside those preconditions the result
+    /// is unspecified (but never a panic). For a caller that has already
+    /// decided the ends, like `superellipse`'s ellipse edge.
+    #[inline]
+    #[must_use]
+    pub fn step_between(self, a: f32, b: f32, x: f32) -> f32 {
+        let (a, b, x) = (f64::from(a), f64::from(b), f64::from(x));
+        self.unit64(((x - a) / (b - a)).clamp(0.0, 1.0)) as f32
+    }
+}
+
 /// RenderMan's `smoothstep(a, b, x)`: the Hermite step
 /// ([`EdgeCurve::Smoothstep`]), with the `a == b` guard of
 /// [`EdgeCurve::step`].

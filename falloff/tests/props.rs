@@ -85,6 +85,19 @@ mod edge {
 
     proptest! {
         #[test]
+        fn step_between_is_step(
+            c in curve(),
+            a in -1e6f32..1e6,
+            w in prop_oneof![1e-6f32..1e-3, 1e-3f32..1e3],
+            t in 0.0f32..1.0,
+        ) {
+            let b = a + w;
+            let x = a + (b - a) * t;
+            prop_assume!(a < b && a <= x && x < b);
+            prop_assert_eq!(c.step_between(a, b, x).to_bits(), c.step(a, b, x).to_bits());
+        }
+
+        #[test]
         fn in_unit_range_and_never_nan(c in curve(), a in not_nan(), b in not_nan(), x in not_nan()) {
             let v = c.step(a, b, x);
             prop_assert!((0.0..=1.0).contains(&v), "step({a}, {b}, {x}) = {v}");

@@ -393,7 +393,17 @@ fn ellipse_edge(x: f32, y: f32, inner: Vec2, outer: Vec2, curve: EdgeCurve) -> f
     let num = Vec4::new(outer_major, if same { inner_major } else { c }, 0.0, 0.0);
     let den = Vec4::new(g_o, if same { g_i } else { mi * g_i }, 1.0, 1.0);
     let r = num / den;
-    1.0 - curve.step(r.y, r.x, c)
+    // 1 - curve.step(near, far, c), its ends decided here.
+    let (near, far) = (r.y, r.x);
+    if c < near {
+        1.0
+    } else if c >= far {
+        0.0
+    } else if far > near {
+        1.0 - curve.step_between(near, far, c)
+    } else {
+        f32::NAN
+    }
 }
 
 /// [`soft_clip`] itself, out of line so that the quick tests of

@@ -158,6 +158,20 @@ fn issue10(blockers: &[BlockerDesc]) -> (Light, tempfile::TempDir) {
     (light, dir)
 }
 
+/// One iteration: every point through `light`. Out of line, so that a
+/// profiler (`valgrind --tool=callgrind`) can count its instructions per
+/// call and so per point.
+#[inline(never)]
+fn run(light: &Light, pts: &[Vec3]) -> f32 {
+    let mut sum = 0.0f32;
+    for p in pts {
+        if let Some(i) = light.illuminate(black_box(*p)) {
+            sum += i.color.x;
+        }
+    }
+    sum
+}
+
 fn bench(c: &mut Criterion) {
     let pts = points(4096);
     let blockers = cards();
@@ -230,15 +244,7 @@ fn bench(c: &mut Criterion) {
         g.bench_function(name, |b| {
             b.iter_batched_ref(
                 || (),
-                |_| {
-                    let mut sum = 0.0f32;
-                    for p in &pts {
-                        if let Some(i) = light.illuminate(black_box(*p)) {
-                            sum += i.color.x;
-                        }
-                    }
-                    black_box(sum)
-                },
+                |_| black_box(run(light, &pts)),
                 BatchSize::SmallInput,
             )
         });

@@ -348,7 +348,10 @@ impl Blocker {
 #[derive(Clone, Debug)]
 struct MapShadow {
     map: Arc<DepthMap>,
+    /// The shadow's filter, validated (so its own clamp).
     filter: ShadowFilter,
+    /// The one-tap filter of fog lookups, with the same biases.
+    fog_filter: ShadowFilter,
     density: f32,
     color: Vec3,
 }
@@ -1000,21 +1003,26 @@ fn mix(f: Vec3, intensity: f32) -> Vec3 {
 }
 
 impl MapShadow {
+    /// Its filter for fog: one bilinear tap, same biases.
+    fn fog_filter(filter: &ShadowFilter) -> ShadowFilter {
+        ShadowFilter {
+            blur: 0.0,
+            samples: 1,
+            ..*filter
+        }
+        .clamped()
+    }
+
     #[inline]
     fn factor(&self, p: Vec3) -> Vec3 {
-        let v = self.map.visibility(p, &self.filter);
+        let v = self.map.visibility_clamped(p, &self.filter);
         shadowmap::shadow_factor(v, self.density, self.color)
     }
 
     /// One bilinear tap, same biases (for fog).
     #[inline]
     fn fog_factor(&self, p: Vec3) -> Vec3 {
-        let filter = ShadowFilter {
-            blur: 0.0,
-            samples: 1,
-            ..self.filter
-        };
-        let v = self.map.visibility(p, &filter);
+        let v = self.map.visibility_clamped(p, &self.fog_filter);
         shadowmap::shadow_factor(v, self.density, self.color)
     }
 }
@@ -1178,8 +1186,12 @@ fn shadow_stage(
                 slope_bias: *slope_bias,
             };
             filter.validate().map_err(|e| e.to_string())?;
+            // A valid filter is its own clamp; clamped anyway, so that the
+            // lookups' `visibility_clamped` is `visibility` for certain.
+            let filter = filter.clamped();
             Ok(Stage::ShadowMap(Box::new(MapShadow {
                 map: Arc::clone(map),
+                fog_filter: MapShadow::fog_filter(&filter),
                 filter,
                 density: sd.density,
                 color: sd.color,

@@ -102,8 +102,14 @@ impl ShadowFilter {
         Ok(())
     }
 
-    /// The fields clamped into range, as a lookup uses them.
-    fn clamped(&self) -> Self {
+    /// The fields clamped into range, as a lookup uses them: blur into
+    /// `[0, 1]` and the biases to `>= 0` (NaN counts as 0), samples into
+    /// `1..=`[`MAX_SAMPLES`]. A filter that passes
+    /// [`ShadowFilter::validate`] is its own clamp. See
+    /// [`DepthMap::visibility_clamped`].
+    #[inline]
+    #[must_use]
+    pub fn clamped(&self) -> Self {
         let non_negative = |v: f32| if v > 0.0 && v.is_finite() { v } else { 0.0 };
         Self {
             blur: non_negative(self.blur).min(1.0),
@@ -173,6 +179,17 @@ impl DepthMap {
     /// lit.
     #[must_use]
     pub fn visibility(&self, p_world: Vec3, filter: &ShadowFilter) -> f32 {
+        self.visibility_clamped(p_world, &filter.clamped())
+    }
+
+    /// [`DepthMap::visibility`] with a filter that is already clamped
+    /// ([`ShadowFilter::clamped`], or one that passes
+    /// [`ShadowFilter::validate`]), for a caller that looks up many points
+    /// with the same filter: the same result, without clamping it again.
+    /// An unclamped filter gives an unspecified visibility (still finite
+    /// for finite fields, but not necessarily in `[0, 1]`).
+    #[must_use]
+    pub fn visibility_clamped(&self, p_world: Vec3, f: &ShadowFilter) -> f32 {
         if !p_world.is_finite() {
             return 1.0;
         }
@@ -186,7 +203,6 @@ impl DepthMap {
         let n = window / frame.half_size();
         let u = (0.5 - 0.5 * n.x) * w - 0.5;
         let v = (0.5 - 0.5 * n.y) * h - 0.5;
-        let f = filter.clamped();
         let side = f.blur * w;
         let half = 0.5 * side;
         // Wholly outside: every tap reads only texels beyond the edges.

@@ -334,11 +334,40 @@ impl Scene {
         Ok(scene)
     }
 
+    /// Whether the CPU runs AVX: the ray queries then take their AVX build
+    /// (std caches the answer: one load and test per ray).
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn has_avx() -> bool {
+        std::arch::is_x86_feature_detected!("avx")
+    }
+
     /// The closest triangle along `origin + t * direction`, `t` in
     /// `(t_min, t_max)`; `direction` must be unit length and finite.
     #[inline]
     #[must_use]
     pub fn intersect(&self, origin: Vec3, direction: Vec3, t_min: f32, t_max: f32) -> Option<Hit> {
+        #[cfg(target_arch = "x86_64")]
+        if Self::has_avx() {
+            // SAFETY: the CPU has AVX (checked at run time).
+            return unsafe { self.intersect_avx(origin, direction, t_min, t_max) };
+        }
+        self.intersect_impl(origin, direction, t_min, t_max)
+    }
+
+    /// [`Scene::intersect`] compiled with AVX enabled: the same obvhs
+    /// traversal and triangle test, the same SSE operations in VEX encoding,
+    /// so the same hits bit for bit (no FMA: nothing is contracted). On
+    /// camera and shadow rays it ran 1.3-1.5x faster than the SSE2 build
+    /// (`docs/performance.md`, "Camera rays against Embree").
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    fn intersect_avx(&self, origin: Vec3, direction: Vec3, t_min: f32, t_max: f32) -> Option<Hit> {
+        self.intersect_impl(origin, direction, t_min, t_max)
+    }
+
+    #[inline(always)]
+    fn intersect_impl(&self, origin: Vec3, direction: Vec3, t_min: f32, t_max: f32) -> Option<Hit> {
         let bvh = self.bvh.as_ref()?;
         let ray = Ray::new(origin.into(), direction.into(), t_min, t_max);
         let mut hit = RayHit::none();
@@ -358,6 +387,38 @@ impl Scene {
     #[inline]
     #[must_use]
     pub fn intersect_masked(
+        &self,
+        origin: Vec3,
+        direction: Vec3,
+        t_min: f32,
+        t_max: f32,
+        mask: &[bool],
+    ) -> Option<Hit> {
+        #[cfg(target_arch = "x86_64")]
+        if Self::has_avx() {
+            // SAFETY: the CPU has AVX (checked at run time).
+            return unsafe { self.intersect_masked_avx(origin, direction, t_min, t_max, mask) };
+        }
+        self.intersect_masked_impl(origin, direction, t_min, t_max, mask)
+    }
+
+    /// [`Scene::intersect_masked`] compiled with AVX (as
+    /// [`Scene::intersect_avx`]).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    fn intersect_masked_avx(
+        &self,
+        origin: Vec3,
+        direction: Vec3,
+        t_min: f32,
+        t_max: f32,
+        mask: &[bool],
+    ) -> Option<Hit> {
+        self.intersect_masked_impl(origin, direction, t_min, t_max, mask)
+    }
+
+    #[inline(always)]
+    fn intersect_masked_impl(
         &self,
         origin: Vec3,
         direction: Vec3,
@@ -394,6 +455,36 @@ impl Scene {
     #[inline]
     #[must_use]
     pub fn occluded_masked(
+        &self,
+        origin: Vec3,
+        direction: Vec3,
+        t_max: f32,
+        mask: &[bool],
+    ) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if Self::has_avx() {
+            // SAFETY: the CPU has AVX (checked at run time).
+            return unsafe { self.occluded_masked_avx(origin, direction, t_max, mask) };
+        }
+        self.occluded_masked_impl(origin, direction, t_max, mask)
+    }
+
+    /// [`Scene::occluded_masked`] compiled with AVX (as
+    /// [`Scene::intersect_avx`]).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    fn occluded_masked_avx(
+        &self,
+        origin: Vec3,
+        direction: Vec3,
+        t_max: f32,
+        mask: &[bool],
+    ) -> bool {
+        self.occluded_masked_impl(origin, direction, t_max, mask)
+    }
+
+    #[inline(always)]
+    fn occluded_masked_impl(
         &self,
         origin: Vec3,
         direction: Vec3,

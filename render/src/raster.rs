@@ -35,6 +35,31 @@ struct Projected {
     c: f32,
 }
 
+/// Triangles per chunk of [`par_collect`].
+const CHUNK: usize = 8192;
+
+/// `f(i, out)` for every `i` in `0..n`, in parallel chunks, each pushing its
+/// outputs (any number) to `out`; the outputs concatenated in `i` order, so
+/// the result does not depend on the thread count. One vector per chunk,
+/// not per item.
+pub(crate) fn par_collect<T: Send>(n: usize, f: impl Fn(usize, &mut Vec<T>) + Sync) -> Vec<T> {
+    let chunks: Vec<Vec<T>> = (0..n.div_ceil(CHUNK))
+        .into_par_iter()
+        .map(|c| {
+            let mut out = Vec::with_capacity(CHUNK);
+            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
+                f(i, &mut out);
+            }
+            out
+        })
+        .collect();
+    let mut all = Vec::with_capacity(chunks.iter().map(Vec::len).sum());
+    for chunk in chunks {
+        all.extend(chunk);
+    }
+    all
+}
+
 /// The depths (row-major, `size` × `size`, +inf where nothing is hit) of
 /// the objects marked in `casters` seen from `frame`.
 pub(crate) fn depth_map(scene: &Scene, frame: &Frame, size: u32, casters: &[bool]) -> Vec<f32> {
@@ -42,39 +67,35 @@ pub(crate) fn depth_map(scene: &Scene, frame: &Frame, size: u32, casters: &[bool
     let planes = clip_planes(frame, size, perspective);
     // Project every caster triangle, clipped to the region the texels' rays
     // cover (so projected coordinates stay within a few texels of the map).
-    let tris: Vec<Projected> = (0..scene.triangle_count())
-        .into_par_iter()
-        .flat_map_iter(|i| {
-            let (v, object) = scene.triangle(i);
-            let mut out = Vec::new();
-            if casters.get(object as usize).copied().unwrap_or(false) {
-                let l = v.map(|p| frame.to_local(p));
-                let n = (l[1] - l[0]).cross(l[2] - l[0]);
-                let beyond = |&(a, d): &(Vec3, f32)| l.iter().all(|p| a.dot(*p) + d > 0.0);
-                if n.length_squared() > 0.0 && n.is_finite() && !planes.iter().any(beyond) {
-                    let c = n.dot(l[0]);
-                    let inside = l
-                        .iter()
-                        .all(|p| planes.iter().all(|&(a, d)| a.dot(*p) + d <= 0.0));
-                    if inside {
-                        // The common case: no clipping, one allocation.
-                        if let Some(p) = project(frame, size, l) {
+    let tris: Vec<Projected> = par_collect(scene.triangle_count(), |i, out| {
+        let (v, object) = scene.triangle(i);
+        if casters.get(object as usize).copied().unwrap_or(false) {
+            let l = [
+                frame.to_local(v[0]),
+                frame.to_local(v[1]),
+                frame.to_local(v[2]),
+            ];
+            let n = (l[1] - l[0]).cross(l[2] - l[0]);
+            let codes = l.map(|p| outcode(p, &planes));
+            if n.length_squared() > 0.0 && n.is_finite() && codes[0] & codes[1] & codes[2] == 0 {
+                let c = n.dot(l[0]);
+                if codes[0] | codes[1] | codes[2] == 0 {
+                    // The common case: no clipping.
+                    if let Some(p) = project(frame, size, l) {
+                        out.push(Projected { p, n, c });
+                    }
+                } else {
+                    let poly = clip(&l, &planes);
+                    for k in 1..poly.len().saturating_sub(1) {
+                        let tri = [poly[0], poly[k], poly[k + 1]];
+                        if let Some(p) = project(frame, size, tri) {
                             out.push(Projected { p, n, c });
-                        }
-                    } else {
-                        let poly = clip(&l, &planes);
-                        for k in 1..poly.len().saturating_sub(1) {
-                            let tri = [poly[0], poly[k], poly[k + 1]];
-                            if let Some(p) = project(frame, size, tri) {
-                                out.push(Projected { p, n, c });
-                            }
                         }
                     }
                 }
             }
-            out
-        })
-        .collect();
+        }
+    });
     // Bin by bands of rows, then rasterize the bands in parallel.
     let bands = size.div_ceil(BAND) as usize;
     let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands];
@@ -115,30 +136,65 @@ pub(crate) fn depth_map(scene: &Scene, frame: &Frame, size: u32, casters: &[bool
     depths
 }
 
+/// Bit `j` set when `p` lies outside half-space `j` (`a · p + d > 0`) of
+/// `planes` (at most 8): a triangle whose three codes share a bit is wholly
+/// outside that plane; one whose codes are all 0 needs no clipping.
+#[inline]
+pub(crate) fn outcode<const N: usize>(p: Vec3, planes: &[(Vec3, f32); N]) -> u8 {
+    let mut code = 0;
+    for (j, &(a, d)) in planes.iter().enumerate() {
+        code |= u8::from(a.dot(p) + d > 0.0) << j;
+    }
+    code
+}
+
+/// `⌊v⌋`, without a libm call (the portable x86-64 baseline has no SSE4.1
+/// rounding instruction); exact for |v| < 2³¹, saturating beyond (callers
+/// clamp to an image), 0 for NaN.
+#[inline]
+pub(crate) fn floor(v: f32) -> f32 {
+    let t = v as i32 as f32;
+    if t > v {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
+/// `⌈v⌉`, as [`floor`].
+#[inline]
+pub(crate) fn ceil(v: f32) -> f32 {
+    let t = v as i32 as f32;
+    if t < v {
+        t + 1.0
+    } else {
+        t
+    }
+}
+
 /// The rows a projected triangle can cover, clamped to the map.
 fn y_range(t: &Projected, size: u32) -> (u32, u32) {
-    let lo = t.p.iter().map(|p| p.y).fold(f32::INFINITY, f32::min).ceil();
-    let hi =
-        t.p.iter()
-            .map(|p| p.y)
-            .fold(f32::NEG_INFINITY, f32::max)
-            .floor();
+    let lo = t.p[0].y.min(t.p[1].y).min(t.p[2].y);
+    let hi = t.p[0].y.max(t.p[1].y).max(t.p[2].y);
     if !(lo.is_finite() && hi.is_finite()) || hi < 0.0 || lo > (size - 1) as f32 {
         return (1, 0);
     }
-    (lo.max(0.0) as u32, hi.min((size - 1) as f32) as u32)
+    (
+        ceil(lo).max(0.0) as u32,
+        floor(hi).min((size - 1) as f32) as u32,
+    )
 }
 
 /// The half-spaces `a · p + d <= 0` (frame space) the texels' rays cover:
 /// in front of a perspective apex (beyond [`PARALLEL_NEAR`] for a parallel
 /// frame), and inside the window grown by a few texels.
-fn clip_planes(frame: &Frame, size: u32, perspective: bool) -> Vec<(Vec3, f32)> {
+fn clip_planes(frame: &Frame, size: u32, perspective: bool) -> [(Vec3, f32); 5] {
     let grow = 1.0 + 8.0 / size as f32;
     let h = frame.half_size() * grow;
     let sh = frame.shear();
     if perspective {
         // x/z − sh.x <= h.x  ⇔  x − (sh.x + h.x) z <= 0, etc.; z >= 1e-7.
-        vec![
+        [
             (Vec3::new(0.0, 0.0, -1.0), 1e-7),
             (Vec3::new(1.0, 0.0, -(sh.x + h.x)), 0.0),
             (Vec3::new(-1.0, 0.0, sh.x - h.x), 0.0),
@@ -147,7 +203,7 @@ fn clip_planes(frame: &Frame, size: u32, perspective: bool) -> Vec<(Vec3, f32)> 
         ]
     } else {
         // x − sh.x z − h.x <= 0, etc.; z >= PARALLEL_NEAR.
-        vec![
+        [
             (Vec3::new(0.0, 0.0, -1.0), PARALLEL_NEAR),
             (Vec3::new(1.0, 0.0, -sh.x), -h.x),
             (Vec3::new(-1.0, 0.0, sh.x), -h.x),
@@ -227,8 +283,8 @@ fn raster(
     let (y0, y1) = y_range(t, size);
     let y0 = y0.max(row0);
     let y1 = y1.min(row0 + rows_here - 1);
-    let lo_x = a.x.min(b.x).min(c.x).ceil().max(0.0);
-    let hi_x = a.x.max(b.x).max(c.x).floor().min((size - 1) as f32);
+    let lo_x = ceil(a.x.min(b.x).min(c.x)).max(0.0);
+    let hi_x = floor(a.x.max(b.x).max(c.x)).min((size - 1) as f32);
     if y0 > y1 || lo_x > hi_x {
         return;
     }
@@ -264,6 +320,36 @@ fn raster(
             if depth < *slot && depth.is_finite() {
                 *slot = depth;
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn floor_and_ceil_match_std(v in -3.0e9f32..3.0e9f32, small in -70_000.0f32..70_000.0f32) {
+            for x in [v, small, small.trunc(), small + 0.5] {
+                if x.abs() < 2.0e9 {
+                    prop_assert_eq!(floor(x), x.floor());
+                    prop_assert_eq!(ceil(x), x.ceil());
+                } else {
+                    // Saturated, but on the right side of every image.
+                    prop_assert!(floor(x).signum() == x.signum() && floor(x).abs() >= 2.0e9);
+                }
+            }
+        }
+
+        #[test]
+        fn outcodes_mark_the_planes_a_point_is_beyond(x in -5.0f32..5.0, y in -5.0f32..5.0, z in -5.0f32..5.0) {
+            let planes = [(Vec3::X, -1.0), (Vec3::NEG_X, -1.0), (Vec3::Z, 0.0)];
+            let code = outcode(Vec3::new(x, y, z), &planes);
+            prop_assert_eq!(code & 1 != 0, x > 1.0);
+            prop_assert_eq!(code & 2 != 0, x < -1.0);
+            prop_assert_eq!(code & 4 != 0, z > 0.0);
         }
     }
 }

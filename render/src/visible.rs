@@ -35,7 +35,7 @@
 //! projected coordinates stay small enough for f32 edge functions.
 
 use crate::camera::Camera;
-use crate::raster::clip;
+use crate::raster::{ceil, clip, floor, par_collect};
 use crate::render::{Window, TILE};
 use crate::scene::Scene;
 use glam::{Vec2, Vec3};
@@ -117,72 +117,84 @@ impl Primary {
         // Image position from view space, and the view-plane coordinates
         // of an image position: sx = ax·px + bx, sy = ay·py + by.
         let (ax, bx, ay, by) = (2.0 * hw / w, -hw, -2.0 * hh / h, hh);
+        let (inv_ax, inv_ay) = (1.0 / ax, 1.0 / ay);
         let to_pixel = |q: Vec3| -> Vec2 {
             let (sx, sy) = if ortho {
                 (q.x, q.y)
             } else {
                 (q.x / q.z, q.y / q.z)
             };
-            Vec2::new((sx - bx) / ax, (sy - by) / ay)
+            Vec2::new((sx - bx) * inv_ax, (sy - by) * inv_ay)
         };
-        // At most 3 + 5 vertices after clipping by 5 planes: 6 triangles,
-        // kept on the stack (no allocation in the common, unclipped case).
-        let tris: Vec<ScreenTri> = (0..scene.triangle_count())
-            .into_par_iter()
-            .flat_map_iter(|i| {
-                let (v, _) = scene.triangle(i);
-                let q = v.map(|p| camera.view_of(p));
-                let mut out: [Option<ScreenTri>; 6] = [None; 6];
-                let n = (q[1] - q[0]).cross(q[2] - q[0]);
-                // The depth key's plane: perspective 1/s with
-                // s = c / (n · (sx, sy, 1)); orthographic −s with
-                // s = (c − n.x sx − n.y sy) / n.z.
-                let c = n.dot(q[0]);
-                let (num, den) = if ortho {
-                    ([n.x, n.y, -c], n.z)
-                } else {
-                    ([n.x, n.y, n.z], c)
-                };
-                let k = [
-                    num[0] * ax / den,
-                    num[1] * ay / den,
-                    (num[0] * bx + num[1] * by + num[2]) / den,
-                ];
-                let beyond = |&(a, d): &(Vec3, f32)| q.iter().all(|p| a.dot(*p) + d > 0.0);
-                // Edge-on (the plane holds the eye, or is parallel to
-                // orthographic rays: it covers no area), or wholly beyond
-                // one clip plane.
-                if !(k.iter().all(|x| x.is_finite()) && den != 0.0) || planes.iter().any(beyond) {
-                    return out.into_iter().flatten();
-                }
-                let inside = q
-                    .iter()
-                    .all(|p| planes.iter().all(|&(a, d)| a.dot(*p) + d <= 0.0));
-                let mut push = |poly: &[Vec3]| {
-                    let fan = poly.len().saturating_sub(2).min(out.len());
-                    for (j, slot) in out.iter_mut().enumerate().take(fan) {
-                        let p = [
-                            to_pixel(poly[0]),
-                            to_pixel(poly[j + 1]),
-                            to_pixel(poly[j + 2]),
-                        ];
-                        if p.iter().all(|p| p.is_finite()) {
-                            *slot = Some(ScreenTri {
-                                p,
-                                k,
-                                triangle: i as u32,
-                            });
-                        }
+        // The outcode of `planes` above, written out (the same
+        // comparisons, a · q + d > 0, without the zero terms).
+        let code = |q: Vec3| -> u8 {
+            if ortho {
+                u8::from(-q.z > 0.0)
+                    | u8::from(q.x - gx > 0.0) << 1
+                    | u8::from(-q.x - gx > 0.0) << 2
+                    | u8::from(q.y - gy > 0.0) << 3
+                    | u8::from(-q.y - gy > 0.0) << 4
+            } else {
+                u8::from(-q.z + 1e-7 > 0.0)
+                    | u8::from(q.x - gx * q.z > 0.0) << 1
+                    | u8::from(-q.x - gx * q.z > 0.0) << 2
+                    | u8::from(q.y - gy * q.z > 0.0) << 3
+                    | u8::from(-q.y - gy * q.z > 0.0) << 4
+            }
+        };
+        let tris: Vec<ScreenTri> = par_collect(scene.triangle_count(), |i, out| {
+            let (v, _) = scene.triangle(i);
+            let q = [
+                camera.view_of(v[0]),
+                camera.view_of(v[1]),
+                camera.view_of(v[2]),
+            ];
+            let codes = [code(q[0]), code(q[1]), code(q[2])];
+            if codes[0] & codes[1] & codes[2] != 0 {
+                // Wholly beyond one clip plane.
+                return;
+            }
+            let n = (q[1] - q[0]).cross(q[2] - q[0]);
+            // The depth key's plane: perspective 1/s with
+            // s = c / (n · (sx, sy, 1)); orthographic −s with
+            // s = (c − n.x sx − n.y sy) / n.z.
+            let c = n.dot(q[0]);
+            let (num, den) = if ortho {
+                ([n.x, n.y, -c], n.z)
+            } else {
+                ([n.x, n.y, n.z], c)
+            };
+            let inv = 1.0 / den;
+            let k = [
+                num[0] * ax * inv,
+                num[1] * ay * inv,
+                (num[0] * bx + num[1] * by + num[2]) * inv,
+            ];
+            // Edge-on (the plane holds the eye, or is parallel to
+            // orthographic rays): it covers no area.
+            if !(k[0].is_finite() && k[1].is_finite() && k[2].is_finite() && den != 0.0) {
+                return;
+            }
+            let inside = codes[0] | codes[1] | codes[2] == 0;
+            let mut push = |poly: &[Vec3]| {
+                for j in 1..poly.len().saturating_sub(1) {
+                    let p = [to_pixel(poly[0]), to_pixel(poly[j]), to_pixel(poly[j + 1])];
+                    if p.iter().all(|p| p.is_finite()) {
+                        out.push(ScreenTri {
+                            p,
+                            k,
+                            triangle: i as u32,
+                        });
                     }
-                };
-                if inside {
-                    push(&q);
-                } else {
-                    push(&clip(&q, &planes));
                 }
-                out.into_iter().flatten()
-            })
-            .collect();
+            };
+            if inside {
+                push(&q);
+            } else {
+                push(&clip(&q, &planes));
+            }
+        });
 
         // Bin: count, prefix-sum, fill (each triangle into every tile its
         // samples' footprint can reach).
@@ -319,13 +331,10 @@ fn edges(t: &ScreenTri) -> Option<[[f32; 3]; 3]> {
 fn pixel_range(t: &ScreenTri, win: Window, radius: f32) -> Option<[u32; 4]> {
     let lo = t.p[0].min(t.p[1]).min(t.p[2]) - Vec2::splat(EDGE_SLACK + radius + 0.5);
     let hi = t.p[0].max(t.p[1]).max(t.p[2]) + Vec2::splat(EDGE_SLACK + radius - 0.5);
-    let (x0, y0) = (
-        lo.x.ceil().max(win.x0 as f32),
-        lo.y.ceil().max(win.y0 as f32),
-    );
+    let (x0, y0) = (ceil(lo.x).max(win.x0 as f32), ceil(lo.y).max(win.y0 as f32));
     let (x1, y1) = (
-        hi.x.floor().min((win.x1 - 1) as f32),
-        hi.y.floor().min((win.y1 - 1) as f32),
+        floor(hi.x).min((win.x1 - 1) as f32),
+        floor(hi.y).min((win.y1 - 1) as f32),
     );
     if !(x0 <= x1 && y0 <= y1) {
         return None;

@@ -38,11 +38,36 @@ struct Projected {
 /// Triangles per chunk of [`par_collect`].
 const CHUNK: usize = 8192;
 
+/// Outputs gathered in chunks (see [`par_collect`]), addressed by a packed
+/// id: chunk index in the high 32 bits, position in the chunk in the low.
+/// Kept in chunks rather than concatenated: with a million triangles the
+/// copy, and the fresh pages it touches, cost more than the projection.
+pub(crate) struct Chunked<T> {
+    chunks: Vec<Vec<T>>,
+}
+
+impl<T> Chunked<T> {
+    /// The item with packed id `id`.
+    #[inline]
+    pub(crate) fn get(&self, id: u64) -> &T {
+        &self.chunks[(id >> 32) as usize][(id & 0xffff_ffff) as usize]
+    }
+
+    /// Every item with its packed id, in order.
+    pub(crate) fn iter(&self) -> impl Iterator<Item = (u64, &T)> {
+        self.chunks.iter().enumerate().flat_map(|(c, chunk)| {
+            chunk
+                .iter()
+                .enumerate()
+                .map(move |(j, t)| ((c as u64) << 32 | j as u64, t))
+        })
+    }
+}
+
 /// `f(i, out)` for every `i` in `0..n`, in parallel chunks, each pushing its
-/// outputs (any number) to `out`; the outputs concatenated in `i` order, so
-/// the result does not depend on the thread count. One vector per chunk,
-/// not per item.
-pub(crate) fn par_collect<T: Send>(n: usize, f: impl Fn(usize, &mut Vec<T>) + Sync) -> Vec<T> {
+/// outputs (any number) to `out`; the outputs in `i` order, so the result
+/// does not depend on the thread count. One vector per chunk, not per item.
+pub(crate) fn par_collect<T: Send>(n: usize, f: impl Fn(usize, &mut Vec<T>) + Sync) -> Chunked<T> {
     let chunks: Vec<Vec<T>> = (0..n.div_ceil(CHUNK))
         .into_par_iter()
         .map(|c| {
@@ -53,11 +78,7 @@ pub(crate) fn par_collect<T: Send>(n: usize, f: impl Fn(usize, &mut Vec<T>) + Sy
             out
         })
         .collect();
-    let mut all = Vec::with_capacity(chunks.iter().map(Vec::len).sum());
-    for chunk in chunks {
-        all.extend(chunk);
-    }
-    all
+    Chunked { chunks }
 }
 
 /// The depths (row-major, `size` × `size`, +inf where nothing is hit) of
@@ -67,7 +88,7 @@ pub(crate) fn depth_map(scene: &Scene, frame: &Frame, size: u32, casters: &[bool
     let planes = clip_planes(frame, size, perspective);
     // Project every caster triangle, clipped to the region the texels' rays
     // cover (so projected coordinates stay within a few texels of the map).
-    let tris: Vec<Projected> = par_collect(scene.triangle_count(), |i, out| {
+    let tris: Chunked<Projected> = par_collect(scene.triangle_count(), |i, out| {
         let (v, object) = scene.triangle(i);
         if casters.get(object as usize).copied().unwrap_or(false) {
             let l = [
@@ -98,8 +119,8 @@ pub(crate) fn depth_map(scene: &Scene, frame: &Frame, size: u32, casters: &[bool
     });
     // Bin by bands of rows, then rasterize the bands in parallel.
     let bands = size.div_ceil(BAND) as usize;
-    let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands];
-    for (i, t) in tris.iter().enumerate() {
+    let mut bins: Vec<Vec<u64>> = vec![Vec::new(); bands];
+    for (i, t) in tris.iter() {
         let (y0, y1) = y_range(t, size);
         if y0 > y1 {
             continue;
@@ -109,7 +130,7 @@ pub(crate) fn depth_map(scene: &Scene, frame: &Frame, size: u32, casters: &[bool
             .take((y1 / BAND) as usize + 1)
             .skip((y0 / BAND) as usize)
         {
-            band.push(i as u32);
+            band.push(i);
         }
     }
     let n = size as usize;
@@ -122,15 +143,7 @@ pub(crate) fn depth_map(scene: &Scene, frame: &Frame, size: u32, casters: &[bool
             let row0 = b as u32 * BAND;
             let rows_here = (rows.len() / n) as u32;
             for &i in bin {
-                raster(
-                    &tris[i as usize],
-                    frame,
-                    size,
-                    row0,
-                    rows_here,
-                    rows,
-                    perspective,
-                );
+                raster(tris.get(i), frame, size, row0, rows_here, rows, perspective);
             }
         });
     depths

@@ -35,11 +35,10 @@
 //! projected coordinates stay small enough for f32 edge functions.
 
 use crate::camera::Camera;
-use crate::raster::{ceil, clip, floor, par_collect};
+use crate::raster::{ceil, clip, floor, par_collect, Chunked};
 use crate::render::{Window, TILE};
 use crate::scene::Scene;
 use glam::{Vec2, Vec3};
-use rayon::prelude::*;
 
 /// How camera rays find the surface they see.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -70,14 +69,19 @@ struct ScreenTri {
     k: [f32; 3],
     /// The scene triangle (BVH order).
     triangle: u32,
+    /// The tiles its samples' footprint reaches (inclusive first and last
+    /// column and row of the window's tile grid); empty when `t[0] >
+    /// t[2]`.
+    tiles: [u16; 4],
 }
 
 /// Every triangle binned to the tiles of one render window.
 pub(crate) struct Primary {
-    tris: Vec<ScreenTri>,
-    /// Tile `i`'s triangles are `items[offsets[i]..offsets[i + 1]]`.
+    tris: Chunked<ScreenTri>,
+    /// Tile `i`'s triangles are `items[offsets[i]..offsets[i + 1]]`
+    /// (packed ids into `tris`).
     offsets: Vec<u32>,
-    items: Vec<u32>,
+    items: Vec<u64>,
     /// The value of an empty key slot (nothing nearer can be farther).
     empty: f32,
 }
@@ -143,7 +147,7 @@ impl Primary {
                     | u8::from(-q.y - gy * q.z > 0.0) << 4
             }
         };
-        let tris: Vec<ScreenTri> = par_collect(scene.triangle_count(), |i, out| {
+        let tris: Chunked<ScreenTri> = par_collect(scene.triangle_count(), |i, out| {
             let (v, _) = scene.triangle(i);
             let q = [
                 camera.view_of(v[0]),
@@ -181,11 +185,21 @@ impl Primary {
                 for j in 1..poly.len().saturating_sub(1) {
                     let p = [to_pixel(poly[0]), to_pixel(poly[j]), to_pixel(poly[j + 1])];
                     if p.iter().all(|p| p.is_finite()) {
-                        out.push(ScreenTri {
+                        let mut t = ScreenTri {
                             p,
                             k,
                             triangle: i as u32,
-                        });
+                            tiles: [1, 0, 0, 0],
+                        };
+                        if let Some([x0, y0, x1, y1]) = pixel_range(&t, window, radius) {
+                            t.tiles = [
+                                ((x0 - window.x0) / TILE) as u16,
+                                ((y0 - window.y0) / TILE) as u16,
+                                ((x1 - window.x0) / TILE) as u16,
+                                ((y1 - window.y0) / TILE) as u16,
+                            ];
+                            out.push(t);
+                        }
                     }
                 }
             };
@@ -200,21 +214,9 @@ impl Primary {
         // samples' footprint can reach).
         let tiles_x = window.width().div_ceil(TILE);
         let tiles_y = window.height().div_ceil(TILE);
-        let ranges: Vec<Option<[u32; 4]>> = tris
-            .par_iter()
-            .map(|t| {
-                pixel_range(t, window, radius).map(|[x0, y0, x1, y1]| {
-                    [
-                        (x0 - window.x0) / TILE,
-                        (y0 - window.y0) / TILE,
-                        (x1 - window.x0) / TILE,
-                        (y1 - window.y0) / TILE,
-                    ]
-                })
-            })
-            .collect();
         let mut counts = vec![0u32; (tiles_x * tiles_y) as usize + 1];
-        for r in ranges.iter().flatten() {
+        for (_, t) in tris.iter() {
+            let r = t.tiles.map(u32::from);
             for ty in r[1]..=r[3] {
                 for tx in r[0]..=r[2] {
                     counts[(ty * tiles_x + tx) as usize + 1] += 1;
@@ -226,13 +228,13 @@ impl Primary {
         }
         let offsets = counts;
         let mut cursor = offsets.clone();
-        let mut items = vec![0u32; *offsets.last().unwrap_or(&0) as usize];
-        for (i, r) in ranges.iter().enumerate() {
-            let Some(r) = r else { continue };
+        let mut items = vec![0u64; *offsets.last().unwrap_or(&0) as usize];
+        for (i, t) in tris.iter() {
+            let r = t.tiles.map(u32::from);
             for ty in r[1]..=r[3] {
                 for tx in r[0]..=r[2] {
                     let slot = &mut cursor[(ty * tiles_x + tx) as usize];
-                    items[*slot as usize] = i as u32;
+                    items[*slot as usize] = i;
                     *slot += 1;
                 }
             }
@@ -272,7 +274,7 @@ impl Primary {
         let tw = win.width() as usize;
         let spp = spp as usize;
         for &i in &self.items[lo..hi] {
-            let t = &self.tris[i as usize];
+            let t = self.tris.get(i);
             let Some(edges) = edges(t) else { continue };
             let Some([x0, y0, x1, y1]) = pixel_range(t, win, radius) else {
                 continue;

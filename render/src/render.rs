@@ -16,6 +16,11 @@ pub const MAX_THREADS: usize = 1024;
 /// Tile side in pixels: tiles are the unit of parallel work and of progress.
 pub const TILE: u32 = 32;
 
+/// Most camera samples a tile keeps buffers for at once (positions,
+/// proposals, depth keys: 24 bytes each); a tile with more (above 64 spp)
+/// is rendered in strips of rows.
+const STRIP_SAMPLES: usize = 65_536;
+
 /// A half-open pixel rectangle of the full image: columns `x0..x1`, rows
 /// `y0..y1`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -386,14 +391,55 @@ impl Context<'_> {
         };
         let mut shares = vec![Vec3::ZERO; nl];
         let mut sums = vec![Vec3::ZERO; nl];
+        // The tile in strips of whole rows holding at most STRIP_SAMPLES
+        // samples (the whole tile up to 64 spp), so that the per-sample
+        // buffers stay small at any spp; each strip is rasterized against
+        // the tile's triangles, which gives the same proposals as the
+        // whole tile would.
+        let spp = self.spp as usize;
+        let rows = (STRIP_SAMPLES / (window.width() as usize * spp)).max(1) as u32;
+        let mut offsets = Vec::new();
+        let (mut xs, mut ys, mut ids, mut keys) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        for y0 in (window.y0..window.y1).step_by(rows as usize) {
+            let strip = Window {
+                y0,
+                y1: (y0 + rows).min(window.y1),
+                ..window
+            };
+            self.render_strip(
+                index,
+                strip,
+                &mut offsets,
+                (&mut xs, &mut ys, &mut ids, &mut keys),
+                &mut tile,
+                &mut shares,
+                &mut sums,
+            );
+        }
+        tile
+    }
+
+    /// Renders the rows of `strip` (part of tile `index`) into `tile`,
+    /// reusing the caller's sample buffers.
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    fn render_strip(
+        &self,
+        index: usize,
+        strip: Window,
+        offsets: &mut Vec<(f32, f32)>,
+        (xs, ys, ids, keys): (&mut Vec<f32>, &mut Vec<f32>, &mut Vec<u32>, &mut Vec<f32>),
+        tile: &mut Tile,
+        shares: &mut [Vec3],
+        sums: &mut [Vec3],
+    ) {
         // Every sample's offset from its pixel's centre, laid out pixel by
         // pixel (row-major) and sample by sample: the same positions feed
         // the raster and the shading, in either visibility mode.
         let spp = self.spp as usize;
         let r = self.filter.radius();
-        let mut offsets = Vec::with_capacity(n * spp);
-        for y in window.y0..window.y1 {
-            for x in window.x0..window.x1 {
+        offsets.clear();
+        for y in strip.y0..strip.y1 {
+            for x in strip.x0..strip.x1 {
                 let pattern = Pattern::new(self.spp, pixel_seed(x, y));
                 for s in 0..self.spp {
                     let (u, v) = pattern.sample(s);
@@ -401,11 +447,12 @@ impl Context<'_> {
                 }
             }
         }
-        let ids = self.primary.as_ref().map(|primary| {
-            let (mut xs, mut ys) = (Vec::with_capacity(n * spp), Vec::with_capacity(n * spp));
+        let rasterized = if let Some(primary) = &self.primary {
+            xs.clear();
+            ys.clear();
             let mut k = 0;
-            for y in window.y0..window.y1 {
-                for x in window.x0..window.x1 {
+            for y in strip.y0..strip.y1 {
+                for x in strip.x0..strip.x1 {
                     let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
                     for &(dx, dy) in &offsets[k..k + spp] {
                         xs.push(cx + dx);
@@ -414,28 +461,21 @@ impl Context<'_> {
                     k += spp;
                 }
             }
-            let mut ids = vec![NO_TRIANGLE; n * spp];
-            let mut keys = Vec::new();
-            primary.rasterize(index, window, self.spp, r, &xs, &ys, &mut ids, &mut keys);
-            ids
-        });
+            ids.clear();
+            ids.resize(xs.len(), NO_TRIANGLE);
+            primary.rasterize(index, strip, self.spp, r, xs, ys, ids, keys);
+            true
+        } else {
+            false
+        };
         let mut k = 0;
-        for y in window.y0..window.y1 {
-            for x in window.x0..window.x1 {
-                let proposals = ids.as_ref().map(|ids| &ids[k..k + spp]);
-                self.render_pixel(
-                    x,
-                    y,
-                    &offsets[k..k + spp],
-                    proposals,
-                    &mut tile,
-                    &mut shares,
-                    &mut sums,
-                );
+        for y in strip.y0..strip.y1 {
+            for x in strip.x0..strip.x1 {
+                let proposals = rasterized.then(|| &ids[k..k + spp]);
+                self.render_pixel(x, y, &offsets[k..k + spp], proposals, tile, shares, sums);
                 k += spp;
             }
         }
-        tile
     }
 
     /// Renders pixel `(x, y)` from its samples' `offsets` (pixels, from its

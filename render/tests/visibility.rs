@@ -207,3 +207,12 @@ fn crops_see_the_same_pixels_as_the_full_frame() {
         }
     }
 }
+
+#[test]
+fn high_spp_tiles_render_in_strips_and_agree() {
+    // 80 spp: a 32-pixel-wide tile holds 2,560 samples per row, so the
+    // renderer splits each tile into strips of 25 rows (its per-tile sample
+    // buffers are capped at 65,536 samples); every strip is rasterized
+    // against the whole tile's triangles.
+    check("fig02, 80 spp", &example("fig02.rig", 48, 40, 80));
+}

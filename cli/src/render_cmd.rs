@@ -96,8 +96,9 @@ pub struct RenderArgs {
 
     /// How camera rays find the surface they see: `raster` projects the
     /// triangles into each tile and confirms every sample's triangle with
-    /// the exact ray/triangle test (several times faster; the same hits
-    /// except where two surfaces touch), `trace` sends every camera ray
+    /// the exact ray/triangle test (camera visibility several times
+    /// cheaper, whole renders about 1.2-1.5x faster; the same hits except
+    /// where two surfaces touch), `trace` sends every camera ray
     /// through the BVH (the reference). Shadows, fog and everything else
     /// are the same either way.
     #[arg(long, value_enum, value_name = "MODE", default_value_t = VisibilityArg::Raster)]

@@ -100,9 +100,10 @@ pub struct RenderArgs {
     /// cheaper, whole renders about 1.2-1.5x faster; the same hits except
     /// where two surfaces touch), `trace` sends every camera ray
     /// through the BVH (the reference). Shadows, fog and everything else
-    /// are the same either way.
-    #[arg(long, value_enum, value_name = "MODE", default_value_t = VisibilityArg::Raster)]
-    pub visibility: VisibilityArg,
+    /// are the same either way. Overrides the scene's `[render] visibility`.
+    /// [default: the scene's `[render] visibility`, itself raster by default]
+    #[arg(long, value_enum, value_name = "MODE")]
+    pub visibility: Option<VisibilityArg>,
 
     /// No progress bar and no summary line. (The progress bar is also off
     /// when stderr is not a terminal.)
@@ -230,13 +231,15 @@ fn render_frame(
     if let Some(spp) = args.spp {
         doc.render.spp = spp;
     }
+    if let Some(v) = args.visibility {
+        doc.render.visibility = v.into();
+    }
 
     let scene = render::Scene::from_document(&doc).map_err(|e| miette!("{e}"))?;
     let options = RenderOptions {
         threads: args.threads,
         crop: args.crop,
         progress: !args.quiet && std::io::stderr().is_terminal(),
-        visibility: args.visibility.into(),
     };
     let frame = render::render(&scene, &options).map_err(|e| miette!("{e}"))?;
     let writing = Instant::now();
@@ -306,7 +309,7 @@ mod tests {
             spp: Some(1),
             threads: 1,
             crop: None,
-            visibility: VisibilityArg::Raster,
+            visibility: None,
             quiet: true,
             frame: None,
             frames: None,

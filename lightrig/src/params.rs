@@ -418,6 +418,20 @@ pub enum PixelFilter {
     },
 }
 
+/// How a renderer finds the surface each camera sample sees (`[render]
+/// visibility`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Visibility {
+    /// Project the triangles into each image tile, keep each sample's
+    /// nearest one, and confirm it with the exact ray/triangle test (the
+    /// default: the same hits as [`Visibility::Trace`] except where two
+    /// surfaces meet at the same depth, and several times cheaper).
+    #[default]
+    Raster,
+    /// Trace every camera ray through the BVH (the reference path).
+    Trace,
+}
+
 /// The `[render]` table.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RenderSettings {
@@ -431,6 +445,8 @@ pub struct RenderSettings {
     pub filter: PixelFilter,
     /// Background color (linear RGB). Default black.
     pub background: Vec3,
+    /// How camera samples find their surface. Default raster.
+    pub visibility: Visibility,
     /// The frames of the shot (`frames = "1-48"`): what a renderer renders
     /// when it is not told which frames, and whose first frame the reader
     /// reads by default. Default `None`: the one frame 1.
@@ -445,6 +461,7 @@ impl Default for RenderSettings {
             spp: 4,
             filter: PixelFilter::Box,
             background: Vec3::ZERO,
+            visibility: Visibility::Raster,
             frames: None,
         }
     }

@@ -151,6 +151,30 @@ mod defaults {
         assert_eq!(r("triangle"), PixelFilter::Triangle { radius: 1.0 });
         assert_eq!(r("gaussian"), PixelFilter::Gaussian { radius: 1.5 });
     }
+
+    #[test]
+    fn visibility_defaults_to_raster() {
+        assert_eq!(
+            parse(
+                "[render]
+spp = 2
+"
+            )
+            .render
+            .visibility,
+            Visibility::Raster
+        );
+        assert_eq!(
+            parse(
+                "[render]
+visibility = \"raster\"
+"
+            )
+            .render
+            .visibility,
+            Visibility::Raster
+        );
+    }
 }
 
 mod keys {
@@ -381,6 +405,7 @@ mod keys {
             filter = "gaussian"
             filter_radius = 2
             background = [0.1, 0.2, 0.3]
+            visibility = "trace"
             [camera]
             from = [0, 0, 10]
             to = [0, 0, 0]
@@ -420,6 +445,7 @@ mod keys {
                 spp: 16,
                 filter: PixelFilter::Gaussian { radius: 2.0 },
                 background: Vec3::new(0.1, 0.2, 0.3),
+                visibility: Visibility::Trace,
                 frames: None,
             }
         );
@@ -1042,6 +1068,16 @@ mod errors {
             "expected one of \"smoothstep\", \"linear\", \"smootherstep\", got \"smoothstpe\"",
         );
         assert_eq!(e.help(), Some("did you mean \"smoothstep\"?"));
+        let e = fail("[render]\nvisibility = \"rastr\"\n");
+        check(
+            &e,
+            ErrorKind::InvalidValue,
+            2,
+            14,
+            "[render] → visibility",
+            "expected one of \"raster\", \"trace\", got \"rastr\"",
+        );
+        assert_eq!(e.help(), Some("did you mean \"raster\"?"));
         let e = fail("[[light]]\nname = \"k\"\ninclude = [\"chair[\"]\n");
         check(
             &e,

@@ -52,11 +52,9 @@ fn renders(c: &mut Criterion) {
         threads: 0,
         crop: None,
         progress: false,
-        ..render::RenderOptions::default()
     };
     let mut group = c.benchmark_group("fig02 render, all cores");
     for (w, h, spp) in [(160u32, 120u32, 1u32), (320, 240, 4)] {
-        let scene = render::Scene::from_document(&fig02::fig02(w, h, spp)).unwrap();
         group.throughput(Throughput::Elements(u64::from(w * h * spp)));
         // The default (rasterized camera visibility) and the traced
         // reference, side by side.
@@ -64,10 +62,9 @@ fn renders(c: &mut Criterion) {
             ("raster", render::Visibility::Raster),
             ("trace", render::Visibility::Trace),
         ] {
-            let options = render::RenderOptions {
-                visibility,
-                ..options.clone()
-            };
+            let mut doc = fig02::fig02(w, h, spp);
+            doc.render.visibility = visibility;
+            let scene = render::Scene::from_document(&doc).unwrap();
             group.bench_function(format!("{w}x{h} {spp} spp {label} (camera rays)"), |b| {
                 b.iter(|| black_box(render::render(&scene, &options).unwrap()))
             });

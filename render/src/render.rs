@@ -67,9 +67,6 @@ pub struct RenderOptions {
     /// Show a progress bar on stderr (indicatif hides it anyway when stderr
     /// is not a terminal).
     pub progress: bool,
-    /// How camera rays find what they see (default: rasterized, confirmed
-    /// by the exact ray/triangle test; see [`Visibility`]).
-    pub visibility: Visibility,
 }
 
 /// One light's layer: its contribution to every pixel of the window.
@@ -268,7 +265,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
     let mut visibility_setup = Duration::ZERO;
     let mut work = || -> Vec<Tile> {
         // Primary visibility is part of the render (and of its time).
-        let primary = (options.visibility == Visibility::Raster && scene.triangle_count() > 0)
+        let primary = (settings.visibility == Visibility::Raster && scene.triangle_count() > 0)
             .then(|| Primary::new(scene, &camera, window, filter.radius()));
         visibility_setup = start.elapsed();
         let ctx = Context {
@@ -463,7 +460,7 @@ impl Context<'_> {
             }
             ids.clear();
             ids.resize(xs.len(), NO_TRIANGLE);
-            primary.rasterize(index, strip, self.spp, r, xs, ys, ids, keys);
+            primary.rasterize(index, strip, self.spp, xs, ys, ids, keys);
             true
         } else {
             false

@@ -347,38 +347,7 @@ impl Scene {
     #[inline]
     #[must_use]
     pub fn intersect(&self, origin: Vec3, direction: Vec3, t_min: f32, t_max: f32) -> Option<Hit> {
-        #[cfg(target_arch = "x86_64")]
-        if Self::has_avx() {
-            // SAFETY: the CPU has AVX (checked at run time).
-            return unsafe { self.intersect_avx(origin, direction, t_min, t_max) };
-        }
-        self.intersect_impl(origin, direction, t_min, t_max)
-    }
-
-    /// [`Scene::intersect`] compiled with AVX enabled: the same obvhs
-    /// traversal and triangle test, the same SSE operations in VEX encoding,
-    /// so the same hits bit for bit (no FMA: nothing is contracted). On
-    /// camera and shadow rays it ran 1.3-1.5x faster than the SSE2 build
-    /// (`docs/performance.md`, "Camera rays against Embree").
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx")]
-    fn intersect_avx(&self, origin: Vec3, direction: Vec3, t_min: f32, t_max: f32) -> Option<Hit> {
-        self.intersect_impl(origin, direction, t_min, t_max)
-    }
-
-    #[inline(always)]
-    fn intersect_impl(&self, origin: Vec3, direction: Vec3, t_min: f32, t_max: f32) -> Option<Hit> {
-        let bvh = self.bvh.as_ref()?;
-        let ray = Ray::new(origin.into(), direction.into(), t_min, t_max);
-        let mut hit = RayHit::none();
-        if bvh.ray_traverse(ray, &mut hit, |ray, id| self.triangles[id].intersect(ray)) {
-            Some(Hit {
-                t: hit.t,
-                triangle: hit.primitive_id,
-            })
-        } else {
-            None
-        }
+        self.closest(origin, direction, t_min, t_max, |_| true)
     }
 
     /// [`Scene::intersect`] against only the objects marked in `mask`
@@ -394,59 +363,73 @@ impl Scene {
         t_max: f32,
         mask: &[bool],
     ) -> Option<Hit> {
+        self.closest(origin, direction, t_min, t_max, |id| {
+            mask.get(self.tri_object[id] as usize)
+                .copied()
+                .unwrap_or(false)
+        })
+    }
+
+    /// The closest hit among the triangles (BVH order) that `keep`
+    /// accepts, by the AVX build when the CPU has AVX.
+    #[inline(always)]
+    fn closest(
+        &self,
+        origin: Vec3,
+        direction: Vec3,
+        t_min: f32,
+        t_max: f32,
+        keep: impl Fn(usize) -> bool,
+    ) -> Option<Hit> {
         #[cfg(target_arch = "x86_64")]
         if Self::has_avx() {
             // SAFETY: the CPU has AVX (checked at run time).
-            return unsafe { self.intersect_masked_avx(origin, direction, t_min, t_max, mask) };
+            return unsafe { self.closest_avx(origin, direction, t_min, t_max, keep) };
         }
-        self.intersect_masked_impl(origin, direction, t_min, t_max, mask)
+        self.closest_impl(origin, direction, t_min, t_max, keep)
     }
 
-    /// [`Scene::intersect_masked`] compiled with AVX (as
-    /// [`Scene::intersect_avx`]).
+    /// [`Scene::closest`] compiled with AVX enabled: the same obvhs
+    /// traversal and triangle test, the same SSE operations in VEX encoding,
+    /// so the same hits bit for bit (no FMA: nothing is contracted). On
+    /// camera and shadow rays it ran 1.3-1.5x faster than the SSE2 build
+    /// (`docs/performance.md`, "Camera rays against Embree").
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
-    fn intersect_masked_avx(
+    fn closest_avx(
         &self,
         origin: Vec3,
         direction: Vec3,
         t_min: f32,
         t_max: f32,
-        mask: &[bool],
+        keep: impl Fn(usize) -> bool,
     ) -> Option<Hit> {
-        self.intersect_masked_impl(origin, direction, t_min, t_max, mask)
+        self.closest_impl(origin, direction, t_min, t_max, keep)
     }
 
     #[inline(always)]
-    fn intersect_masked_impl(
+    fn closest_impl(
         &self,
         origin: Vec3,
         direction: Vec3,
         t_min: f32,
         t_max: f32,
-        mask: &[bool],
+        keep: impl Fn(usize) -> bool,
     ) -> Option<Hit> {
         let bvh = self.bvh.as_ref()?;
         let ray = Ray::new(origin.into(), direction.into(), t_min, t_max);
         let mut hit = RayHit::none();
-        if bvh.ray_traverse(ray, &mut hit, |ray, id| {
-            if mask
-                .get(self.tri_object[id] as usize)
-                .copied()
-                .unwrap_or(false)
-            {
+        let found = bvh.ray_traverse(ray, &mut hit, |ray, id| {
+            if keep(id) {
                 self.triangles[id].intersect(ray)
             } else {
                 f32::INFINITY
             }
-        }) {
-            Some(Hit {
-                t: hit.t,
-                triangle: hit.primitive_id,
-            })
-        } else {
-            None
-        }
+        });
+        found.then_some(Hit {
+            t: hit.t,
+            triangle: hit.primitive_id,
+        })
     }
 
     /// Whether anything among the objects marked in `mask` lies on
@@ -470,7 +453,7 @@ impl Scene {
     }
 
     /// [`Scene::occluded_masked`] compiled with AVX (as
-    /// [`Scene::intersect_avx`]).
+    /// [`Scene::closest_avx`]).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
     fn occluded_masked_avx(

@@ -40,18 +40,9 @@ use crate::render::{Window, TILE};
 use crate::scene::Scene;
 use glam::{Vec2, Vec3};
 
-/// How camera rays find the surface they see.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Visibility {
-    /// Project triangles per tile and confirm each sample's nearest
-    /// triangle with the exact ray/triangle test (the default: the same
-    /// hits as [`Visibility::Trace`] except where two surfaces meet, several
-    /// times faster; see the [module docs](self)).
-    #[default]
-    Raster,
-    /// Trace every camera ray through the BVH (the reference path).
-    Trace,
-}
+/// The scene's choice (`[render] visibility`) between this module's path
+/// and tracing every camera ray.
+pub use lightrig::Visibility;
 
 /// How far (pixels) each triangle edge is pushed out before the coverage
 /// test: the raster must never miss a sample the tracer's test would hit.
@@ -69,9 +60,8 @@ struct ScreenTri {
     k: [f32; 3],
     /// The scene triangle (BVH order).
     triangle: u32,
-    /// The tiles its samples' footprint reaches (inclusive first and last
-    /// column and row of the window's tile grid); empty when `t[0] >
-    /// t[2]`.
+    /// The tiles its samples' footprint reaches: inclusive first and last
+    /// column and row of the window's tile grid.
     tiles: [u16; 4],
 }
 
@@ -84,6 +74,8 @@ pub(crate) struct Primary {
     items: Vec<u64>,
     /// The value of an empty key slot (nothing nearer can be farther).
     empty: f32,
+    /// The pixel filter's half-width, pixels.
+    radius: f32,
 }
 
 /// What the raster proposes for one sample.
@@ -184,22 +176,21 @@ impl Primary {
             let mut push = |poly: &[Vec3]| {
                 for j in 1..poly.len().saturating_sub(1) {
                     let p = [to_pixel(poly[0]), to_pixel(poly[j]), to_pixel(poly[j + 1])];
-                    if p.iter().all(|p| p.is_finite()) {
-                        let mut t = ScreenTri {
+                    if !p.iter().all(|p| p.is_finite()) {
+                        continue;
+                    }
+                    if let Some([x0, y0, x1, y1]) = pixel_range(&p, window, radius) {
+                        out.push(ScreenTri {
                             p,
                             k,
                             triangle: i as u32,
-                            tiles: [1, 0, 0, 0],
-                        };
-                        if let Some([x0, y0, x1, y1]) = pixel_range(&t, window, radius) {
-                            t.tiles = [
+                            tiles: [
                                 ((x0 - window.x0) / TILE) as u16,
                                 ((y0 - window.y0) / TILE) as u16,
                                 ((x1 - window.x0) / TILE) as u16,
                                 ((y1 - window.y0) / TILE) as u16,
-                            ];
-                            out.push(t);
-                        }
+                            ],
+                        });
                     }
                 }
             };
@@ -244,6 +235,7 @@ impl Primary {
             offsets,
             items,
             empty: if ortho { f32::NEG_INFINITY } else { 0.0 },
+            radius,
         }
     }
 
@@ -257,7 +249,6 @@ impl Primary {
         index: usize,
         win: Window,
         spp: u32,
-        radius: f32,
         xs: &[f32],
         ys: &[f32],
         ids: &mut [u32],
@@ -276,7 +267,7 @@ impl Primary {
         for &i in &self.items[lo..hi] {
             let t = self.tris.get(i);
             let Some(edges) = edges(t) else { continue };
-            let Some([x0, y0, x1, y1]) = pixel_range(t, win, radius) else {
+            let Some([x0, y0, x1, y1]) = pixel_range(&t.p, win, self.radius) else {
                 continue;
             };
             for y in y0..=y1 {
@@ -328,11 +319,11 @@ fn edges(t: &ScreenTri) -> Option<[[f32; 3]; 3]> {
 }
 
 /// The pixels of `win` (inclusive `[x0, y0, x1, y1]`) whose samples can
-/// fall within [`EDGE_SLACK`] of the triangle.
+/// fall within [`EDGE_SLACK`] of the triangle with image-space vertices `p`.
 #[inline]
-fn pixel_range(t: &ScreenTri, win: Window, radius: f32) -> Option<[u32; 4]> {
-    let lo = t.p[0].min(t.p[1]).min(t.p[2]) - Vec2::splat(EDGE_SLACK + radius + 0.5);
-    let hi = t.p[0].max(t.p[1]).max(t.p[2]) + Vec2::splat(EDGE_SLACK + radius - 0.5);
+fn pixel_range(p: &[Vec2; 3], win: Window, radius: f32) -> Option<[u32; 4]> {
+    let lo = p[0].min(p[1]).min(p[2]) - Vec2::splat(EDGE_SLACK + radius + 0.5);
+    let hi = p[0].max(p[1]).max(p[2]) + Vec2::splat(EDGE_SLACK + radius - 0.5);
     let (x0, y0) = (ceil(lo.x).max(win.x0 as f32), ceil(lo.y).max(win.y0 as f32));
     let (x1, y1) = (
         floor(hi.x).min((win.x1 - 1) as f32),

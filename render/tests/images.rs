@@ -19,7 +19,6 @@ fn opts(threads: usize) -> RenderOptions {
         threads,
         crop: None,
         progress: false,
-        ..RenderOptions::default()
     }
 }
 

@@ -25,15 +25,12 @@ fn example(name: &str, width: u32, height: u32, spp: u32) -> Document {
     doc
 }
 
-fn render_with(scene: &Scene, visibility: Visibility) -> Frame {
-    render(
-        scene,
-        &RenderOptions {
-            visibility,
-            ..RenderOptions::default()
-        },
-    )
-    .expect("render")
+/// The document rendered with `[render] visibility` set to `visibility`.
+fn render_with(doc: &Document, visibility: Visibility) -> Frame {
+    let mut doc = doc.clone();
+    doc.render.visibility = visibility;
+    let scene = Scene::from_document(&doc).expect("scene");
+    render(&scene, &RenderOptions::default()).expect("render")
 }
 
 /// Whether pixel `i` of the traced frame is at a silhouette or contact.
@@ -72,9 +69,8 @@ struct Agreement {
 }
 
 fn compare(doc: &Document) -> Agreement {
-    let scene = Scene::from_document(doc).expect("scene");
-    let traced = render_with(&scene, Visibility::Trace);
-    let raster = render_with(&scene, Visibility::Raster);
+    let traced = render_with(doc, Visibility::Trace);
+    let raster = render_with(doc, Visibility::Raster);
     assert_eq!(traced.stats.bvh_camera_rays, traced.stats.camera_rays);
     let peak = traced
         .beauty
@@ -183,8 +179,8 @@ fn camera_among_the_objects_agrees() {
 #[test]
 fn crops_see_the_same_pixels_as_the_full_frame() {
     let doc = example("fig02.rig", 100, 70, 2);
+    let full = render_with(&doc, Visibility::Raster);
     let scene = Scene::from_document(&doc).expect("scene");
-    let full = render_with(&scene, Visibility::Raster);
     let crop = render::Window {
         x0: 13,
         y0: 7,
@@ -215,4 +211,29 @@ fn high_spp_tiles_render_in_strips_and_agree() {
     // buffers are capped at 65,536 samples); every strip is rasterized
     // against the whole tile's triangles.
     check("fig02, 80 spp", &example("fig02.rig", 48, 40, 80));
+}
+
+#[test]
+fn the_scene_file_chooses_the_visibility() {
+    // `[render] visibility` reaches the renderer: "trace" sends every
+    // camera ray through the BVH, the default only the few the raster
+    // leaves; the images agree.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/fig02.rig");
+    let text = std::fs::read_to_string(&path).expect("fig02.rig");
+    let with = |extra: &str| {
+        let include = "include = [\"base.rig\"]\n";
+        let text = text.replacen(include, &format!("{include}{extra}"), 1);
+        let mut doc =
+            lightrig::rig::parse_str(&text, Some(&path)).unwrap_or_else(|e| panic!("{e}"));
+        doc.render.width = 64;
+        doc.render.height = 36;
+        doc.render.spp = 1;
+        let scene = Scene::from_document(&doc).expect("scene");
+        render(&scene, &RenderOptions::default()).expect("render")
+    };
+    let traced = with("[render]\nvisibility = \"trace\"\n");
+    let raster = with("");
+    assert_eq!(traced.stats.bvh_camera_rays, traced.stats.camera_rays);
+    assert!(raster.stats.bvh_camera_rays * 20 < raster.stats.camera_rays);
+    assert_eq!(traced.beauty, raster.beauty);
 }

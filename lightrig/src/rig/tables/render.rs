@@ -6,7 +6,7 @@ use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
 use super::super::reader::{Arity, Bounds, TableReader, TableSpec, Val};
 use crate::anim::{FrameRange, MAX_FRAME};
-use crate::params::{PixelFilter, RenderSettings};
+use crate::params::{PixelFilter, RenderSettings, Visibility};
 
 /// Why `[render]` values cannot be keyed (the help of that error).
 pub(crate) const CONSTANT: &str =
@@ -22,6 +22,7 @@ pub(crate) const SPEC: TableSpec = TableSpec {
         "filter",
         "filter_radius",
         "background",
+        "visibility",
         "frames",
     ],
     supersedes,
@@ -88,6 +89,12 @@ pub(crate) fn read(mut r: TableReader<'_>) -> Result<RenderSettings, Error> {
         },
     };
     let background = r.color_or("background", d.background)?;
+    let visibility = r
+        .word(
+            "visibility",
+            &[("raster", Visibility::Raster), ("trace", Visibility::Trace)],
+        )?
+        .unwrap_or(d.visibility);
     let frames = r.take("frames").map(|v| read_frames(&v)).transpose()?;
     r.finish()?;
     Ok(RenderSettings {
@@ -96,6 +103,7 @@ pub(crate) fn read(mut r: TableReader<'_>) -> Result<RenderSettings, Error> {
         spp,
         filter,
         background,
+        visibility,
         frames,
     })
 }

@@ -1,11 +1,14 @@
 //! Raw ray throughput of the renderer's own BVH against `peer_embree.py`:
 //! the same workload as `../shared/peers/peer_embree.py`, through
 //! [`render::Scene::intersect`] (closest hit) and
-//! [`render::Scene::occluded_masked`] (shadow rays).
+//! [`render::Scene::occluded_masked`] (shadow rays), and the same rays in
+//! packets through [`render::Scene::intersect_packet`] and
+//! [`render::Scene::occluded_packet`].
 //!
 //! ```text
 //! cargo run --release -p render --example rays -- [bench/peers.rig] [--mesh small]
-//!     [--res 1920x1080] [--runs 5] [--threads 2] [--chunks 64] [--variants] [--cpu]
+//!     [--res 1920x1080] [--runs 5] [--threads 2] [--chunks 64] [--block 4x4]
+//!     [--variants] [--cpu]
 //! ```
 //!
 //! Workload (as the peer's): one camera ray per pixel centre at 1920x1080
@@ -20,7 +23,17 @@
 //! equal chunks traced on a rayon pool of `--threads` threads. One
 //! discarded warm-up run, then the median of `--runs`.
 //!
-//! Prints a `RESULT` line in the peer's format. `--cpu` times the rays on
+//! Packet mode: the same camera rays grouped by `--block` pixel blocks (4 x 4
+//! = [`render::PACKET_SIZE`] rays, in block order, set up untimed like the
+//! rays themselves), one packet per block; the shadow rays of those hits in
+//! the same order, in packets of consecutive rays. Every run of the packet
+//! mode is compared with the single rays: the same `t` (bit for bit) and
+//! triangle for every camera ray, the same occlusion for every shadow ray;
+//! any difference is printed and the example exits with status 1.
+//!
+//! Prints a `RESULT` line in the peer's format (the single rays), with the
+//! packet mode's rates as `packet_primary_Mrays_s` / `packet_shadow_Mrays_s`
+//! (timed in the same runs, alternating with the single rays). `--cpu` times the rays on
 //! the main thread alone in its own CPU time (`/proc/thread-self/schedstat`)
 //! instead, which other processes on a shared machine disturb less (for A/B
 //! comparisons of our own builds, not for the Embree ratio). With `--variants` it also
@@ -60,6 +73,7 @@ struct Args {
     chunks: usize,
     variants: bool,
     cpu: bool,
+    block: (u32, u32),
 }
 
 fn args() -> Args {
@@ -74,6 +88,7 @@ fn args() -> Args {
         chunks: 64,
         variants: false,
         cpu: false,
+        block: (4, 4),
     };
     let mut it = std::env::args().skip(1);
     while let Some(arg) = it.next() {
@@ -89,6 +104,19 @@ fn args() -> Args {
             "--runs" => a.runs = value().parse().expect("--runs N"),
             "--threads" => a.threads = value().parse().expect("--threads N"),
             "--chunks" => a.chunks = value().parse().expect("--chunks N"),
+            "--block" => {
+                let v = value();
+                let (w, h) = v.split_once('x').expect("--block WxH");
+                a.block = (
+                    w.parse().expect("block width"),
+                    h.parse().expect("block height"),
+                );
+                assert!(
+                    a.block.0 * a.block.1 <= render::PACKET_SIZE as u32,
+                    "a block holds at most {} rays",
+                    render::PACKET_SIZE
+                );
+            }
             "--variants" => a.variants = true,
             "--cpu" => a.cpu = true,
             s if !s.starts_with('-') => a.rig = PathBuf::from(s),
@@ -262,30 +290,199 @@ fn median(mut v: Vec<f64>) -> f64 {
     }
 }
 
-/// `runs + 1` runs of the workload, the first discarded: medians.
+/// The camera rays of the packet mode: every `block` of pixels in block
+/// order (blocks row by row, pixels row by row inside), and for each ray
+/// its pixel index.
+fn packet_rays(a: &Args, rays: &[(Vec3, Vec3)]) -> (Vec<render::PacketRay>, Vec<usize>) {
+    let (bw, bh) = a.block;
+    assert!(
+        a.width % bw == 0 && a.height % bh == 0,
+        "--res must be a multiple of --block"
+    );
+    let mut out = Vec::with_capacity(rays.len());
+    let mut pixel = Vec::with_capacity(rays.len());
+    for by in (0..a.height).step_by(bh as usize) {
+        for bx in (0..a.width).step_by(bw as usize) {
+            for y in by..by + bh {
+                for x in bx..bx + bw {
+                    let i = (y * a.width + x) as usize;
+                    let (origin, direction) = rays[i];
+                    out.push(render::PacketRay {
+                        origin,
+                        direction,
+                        t_min: 0.0,
+                        t_max: f32::INFINITY,
+                    });
+                    pixel.push(i);
+                }
+            }
+        }
+    }
+    (out, pixel)
+}
+
+/// Shadow rays of the packet mode: those of the hits of `packet` (block
+/// order), from `shadow` (pixel order of the hits, as `shadow_rays_of`).
+fn packet_shadow_rays(
+    rays: &[(Vec3, Vec3)],
+    pixel: &[usize],
+    shadow: &[(Vec3, Vec3, f32)],
+    scene: &render::Scene,
+) -> Vec<render::PacketRay> {
+    // Index of each pixel's shadow ray (pixels in order, hits only).
+    let mut of_pixel = vec![usize::MAX; rays.len()];
+    let mut k = 0;
+    for (i, &(o, d)) in rays.iter().enumerate() {
+        if scene.intersect(o, d, 0.0, f32::INFINITY).is_some() {
+            of_pixel[i] = k;
+            k += 1;
+        }
+    }
+    assert_eq!(k, shadow.len());
+    pixel
+        .iter()
+        .filter(|&&p| of_pixel[p] != usize::MAX)
+        .map(|&p| {
+            let (origin, direction, t_max) = shadow[of_pixel[p]];
+            render::PacketRay {
+                origin,
+                direction,
+                t_min: 0.0,
+                t_max,
+            }
+        })
+        .collect()
+}
+
+type PacketHits = Vec<Option<render::scene::Hit>>;
+
+/// The packet mode, on `pool` (`cpu` = false) or the calling thread in its
+/// CPU time: seconds for the camera and the shadow rays, and the results.
+fn workload_packet(
+    scene: &render::Scene,
+    pool: &rayon::ThreadPool,
+    a: &Args,
+    rays: &[render::PacketRay],
+    shadow: &[render::PacketRay],
+) -> (f64, f64, PacketHits, Vec<bool>) {
+    let per = (a.block.0 * a.block.1) as usize;
+    let mut hits = vec![None; rays.len()];
+    let mut occl = vec![false; shadow.len()];
+    // Chunks of whole packets.
+    let split = |n: usize, per: usize| (n.div_ceil(per).div_ceil(a.chunks.max(1)) * per).max(per);
+    let (lp, ls) = (
+        split(rays.len(), per),
+        split(shadow.len(), render::PACKET_SIZE),
+    );
+    if a.cpu {
+        let t0 = thread_cpu();
+        for (r, h) in rays.chunks(per).zip(hits.chunks_mut(per)) {
+            scene.intersect_packet(r, h);
+        }
+        let t1 = thread_cpu();
+        scene.occluded_packet(shadow, &[true], &mut occl);
+        let t2 = thread_cpu();
+        return (t1 - t0, t2 - t1, hits, occl);
+    }
+    let start = Instant::now();
+    pool.install(|| {
+        hits.par_chunks_mut(lp)
+            .zip(rays.par_chunks(lp))
+            .for_each(|(h, r)| {
+                for (r, h) in r.chunks(per).zip(h.chunks_mut(per)) {
+                    scene.intersect_packet(r, h);
+                }
+            });
+    });
+    let primary = start.elapsed().as_secs_f64();
+    let start = Instant::now();
+    pool.install(|| {
+        occl.par_chunks_mut(ls)
+            .zip(shadow.par_chunks(ls))
+            .for_each(|(o, r)| scene.occluded_packet(r, &[true], o));
+    });
+    (primary, start.elapsed().as_secs_f64(), hits, occl)
+}
+
+/// Medians of `runs` runs (after a discarded one) of single rays and of
+/// packets, alternating: (single camera, single shadow, packet camera,
+/// packet shadow) seconds, the single rays' first timing and the packet
+/// results of the first run.
+struct Measured {
+    single: (f64, f64),
+    packet: (f64, f64),
+    first: Timing,
+    packet_hits: PacketHits,
+    packet_occl: Vec<bool>,
+}
+
 fn measure(
-    tracer: &dyn Tracer,
+    scene: &render::Scene,
     pool: &rayon::ThreadPool,
     a: &Args,
     rays: &[(Vec3, Vec3)],
     shadow: &[(Vec3, Vec3, f32)],
-) -> (f64, f64, Timing) {
+    prays: &[render::PacketRay],
+    pshadow: &[render::PacketRay],
+) -> Measured {
     let run = || {
         if a.cpu {
-            workload_cpu(tracer, rays, shadow)
+            workload_cpu(scene, rays, shadow)
         } else {
-            workload(tracer, pool, a.chunks, rays, shadow)
+            workload(scene, pool, a.chunks, rays, shadow)
         }
     };
     let first = run();
-    let mut p = Vec::new();
-    let mut s = Vec::new();
+    let (_, _, packet_hits, packet_occl) = workload_packet(scene, pool, a, prays, pshadow);
+    let (mut p, mut s, mut pp, mut ps) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for _ in 0..a.runs {
         let t = run();
         p.push(t.primary);
         s.push(t.shadow);
+        let (tp, ts, _, _) = workload_packet(scene, pool, a, prays, pshadow);
+        pp.push(tp);
+        ps.push(ts);
     }
-    (median(p), median(s), first)
+    Measured {
+        single: (median(p), median(s)),
+        packet: (median(pp), median(ps)),
+        first,
+        packet_hits,
+        packet_occl,
+    }
+}
+
+/// Packet results against single rays: mismatching camera rays (t bits or
+/// triangle) and shadow rays; prints the first few.
+fn check_packets(
+    scene: &render::Scene,
+    prays: &[render::PacketRay],
+    hits: &[Option<render::scene::Hit>],
+    pshadow: &[render::PacketRay],
+    occl: &[bool],
+) -> (usize, usize) {
+    let key = |h: Option<render::scene::Hit>| h.map(|h| (h.t.to_bits(), h.triangle));
+    let mut bad = 0;
+    for (r, &h) in prays.iter().zip(hits) {
+        let single = scene.intersect(r.origin, r.direction, r.t_min, r.t_max);
+        if key(single) != key(h) {
+            if bad < 5 {
+                eprintln!("packet mismatch: {r:?}: single {single:?}, packet {h:?}");
+            }
+            bad += 1;
+        }
+    }
+    let mut bad_shadow = 0;
+    for (r, &o) in pshadow.iter().zip(occl) {
+        let single = scene.occluded_masked(r.origin, r.direction, r.t_max, &[true]);
+        if single != o {
+            if bad_shadow < 5 {
+                eprintln!("packet shadow mismatch: {r:?}: single {single}, packet {o}");
+            }
+            bad_shadow += 1;
+        }
+    }
+    (bad, bad_shadow)
 }
 
 fn main() {
@@ -297,16 +494,24 @@ fn main() {
     let stats = scene.stats();
     let rays = camera_rays(a.width, a.height);
     let shadow = shadow_rays_of(&scene, &rays);
+    let (prays, pixel) = packet_rays(&a, &rays);
+    let pshadow = packet_shadow_rays(&rays, &pixel, &shadow, &scene);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(a.threads)
         .build()
         .expect("rayon pool");
-    let (tp, ts, t) = measure(&scene, &pool, &a, &rays, &shadow);
+    let m = measure(&scene, &pool, &a, &rays, &shadow, &prays, &pshadow);
+    let (tp, ts) = m.single;
+    let (pp, ps) = m.packet;
+    let t = &m.first;
+    let (bad, bad_shadow) = check_packets(&scene, &prays, &m.packet_hits, &pshadow, &m.packet_occl);
     println!(
         "RESULT peer=lightrig-obvhs mesh={} tris={} res={}x{} threads={} load_s={load:.2} \
          bvh_build_s={:.3} primary_rays={} shadow_rays={} primary_s={tp:.3} shadow_s={ts:.3} \
          total_s={:.3} primary_Mrays_s={:.2} shadow_Mrays_s={:.2} combined_Mrays_s={:.2} \
-         occluded_frac={:.3}",
+         occluded_frac={:.3} block={}x{} packet_primary_s={pp:.3} packet_shadow_s={ps:.3} \
+         packet_primary_Mrays_s={:.2} packet_shadow_Mrays_s={:.2} packet_mismatches={} \
+         packet_shadow_mismatches={}",
         a.mesh,
         stats.triangles,
         a.width,
@@ -320,10 +525,20 @@ fn main() {
         shadow.len() as f64 / ts / 1e6,
         (rays.len() + shadow.len()) as f64 / (tp + ts) / 1e6,
         t.occluded as f64 / shadow.len().max(1) as f64,
+        a.block.0,
+        a.block.1,
+        prays.len() as f64 / pp / 1e6,
+        pshadow.len() as f64 / ps / 1e6,
+        bad,
+        bad_shadow,
     );
     assert_eq!(t.hits, shadow.len());
     if a.variants {
         variants(&scene, &a, &rays, &shadow);
+    }
+    if bad + bad_shadow > 0 {
+        eprintln!("packets differ from single rays: {bad} camera, {bad_shadow} shadow rays");
+        std::process::exit(1);
     }
 }
 

@@ -84,6 +84,7 @@ mod error;
 pub mod fogpass;
 pub mod mesh;
 pub mod output;
+pub mod packet;
 pub mod primitive;
 mod raster;
 mod render;
@@ -96,6 +97,7 @@ pub mod visible;
 pub use camera::Camera;
 pub use error::{RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
 pub use output::{write_exr, write_png};
+pub use packet::{PacketRay, PACKET_SIZE};
 pub use render::{
     render, Frame, LightLayer, RenderOptions, RenderStats, Window, MAX_THREADS, TILE,
 };

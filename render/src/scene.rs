@@ -511,6 +511,14 @@ impl Scene {
         (t.is_finite() && t >= t_min && t <= t_max).then_some(t)
     }
 
+    /// The BVH, its triangles (leaf order) and each triangle's object, for
+    /// the packet traversal (`crate::packet`); `None` for an empty scene.
+    #[inline]
+    pub(crate) fn bvh_parts(&self) -> Option<(&Bvh2, &[RtTriangle], &[u32])> {
+        let bvh = self.bvh.as_ref()?;
+        Some((bvh, &self.triangles, &self.tri_object))
+    }
+
     /// Number of triangles (in BVH order).
     #[must_use]
     pub fn triangle_count(&self) -> usize {

@@ -1,0 +1,679 @@
+//! Coherent ray packets through the scene's obvhs BVH2: up to
+//! [`PACKET_SIZE`] rays (best: from a small block of neighbouring pixels, or
+//! shadow rays from neighbouring points toward one light) traverse the tree
+//! together. Each node's box is tested against every ray of the packet at
+//! once (the lanes of an `[f32; N]` that the compiler turns into SSE2, or
+//! AVX in the copy chosen at run time, as [`Scene::intersect`] does), the
+//! packet descends while any of its active rays hits, and each leaf's
+//! triangles are tested against the active rays in the same lanes.
+//!
+//! **Same hits as single rays.** The triangle test is obvhs's
+//! `RtTriangle::intersect` written out lane by lane with the same operations
+//! in the same order (glam's `cross` and `dot` as glam computes them, no
+//! fused multiply-add), so every ray gets the same `t`, bit for bit, for
+//! every triangle; the box test is obvhs's `Aabb::intersect_ray`, lane by
+//! lane. Closest hit: the packet keeps, per ray, the smallest `t` found
+//! (over `[t_min, t_max]`, as `Scene::intersect`), and enters a box when the
+//! ray's entry distance is at most that `t` plus 1/1024 of it (obvhs: when
+//! it is strictly less than `t`), so it finds the smallest `t` over every
+//! triangle the single ray could reach, and more. Two cases are then traced
+//! again alone by [`Scene::intersect`], which gives exactly its answer:
+//! - a tie, where a ray meets two triangles at exactly the same `t` (a
+//!   shared edge, coincident faces): the single ray keeps whichever its
+//!   traversal order reaches first, and the packet's order differs;
+//! - an early hit, whose `t` lies (by rounding) before the entry distance of
+//!   its own leaf's box: the single ray may have passed that box by, and
+//!   whether it did depends on its order too.
+//!
+//! Otherwise the single ray finds the same triangle: every box on the way
+//! to it starts no later than its `t`. Occlusion: a ray is occluded when
+//! some kept triangle gives `t < t_max`; the packet searches the same boxes
+//! (entry `< t_max`) as the single ray, so the answer is the same.
+//!
+//! What is left is a triangle whose `t` lies before its box's entry by more
+//! than 1/1024 of `t`, which rounding does not produce on any hit that is
+//! not almost parallel to the triangle. `render/tests/packet.rs` and the
+//! rays example (every one of the 2,073,600 camera and shadow rays of the
+//! peers' scene, both meshes) found no ray where a packet differs.
+
+use crate::scene::{Hit, Scene};
+use glam::Vec3;
+use obvhs::bvh2::node::Bvh2Node;
+use obvhs::bvh2::Bvh2;
+use obvhs::ray::Ray;
+use obvhs::rt_triangle::RtTriangle;
+use std::mem::MaybeUninit;
+
+/// Rays per packet (lanes) of [`Scene::intersect_packet`] and
+/// [`Scene::occluded_packet`]: longer slices are traced in consecutive
+/// packets of this many rays.
+pub const PACKET_SIZE: usize = 16;
+
+/// One ray of a packet: `origin + t · direction`, `t` in `[t_min, t_max]`
+/// (world units; `direction` unit length and finite, `origin` finite).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PacketRay {
+    /// Ray origin, world space.
+    pub origin: Vec3,
+    /// Unit direction, world space.
+    pub direction: Vec3,
+    /// Smallest accepted distance (world units, usually 0). Ignored by
+    /// [`Scene::occluded_packet`], which uses 0 as `occluded_masked` does.
+    pub t_min: f32,
+    /// Largest distance (world units, may be infinite); a ray with
+    /// `t_max <= t_min` hits nothing.
+    pub t_max: f32,
+}
+
+/// Deepest tree the packet stack covers; deeper trees (not built by
+/// obvhs's presets on any mesh seen) fall back to single rays.
+const STACK: usize = 256;
+
+/// The rays of a packet, one lane each (structure of arrays).
+struct Lanes<const N: usize> {
+    ox: [f32; N],
+    oy: [f32; N],
+    oz: [f32; N],
+    dx: [f32; N],
+    dy: [f32; N],
+    dz: [f32; N],
+    ix: [f32; N],
+    iy: [f32; N],
+    iz: [f32; N],
+    t_min: [f32; N],
+}
+
+impl<const N: usize> Lanes<N> {
+    /// Lanes from up to `N` rays; lanes past the end repeat ray 0 (their
+    /// results are never read). Inverse directions are obvhs's
+    /// (`Ray::new`, `safe_inverse`), so the box tests are its own.
+    #[inline(always)]
+    fn new(rays: &[PacketRay], t_min_zero: bool) -> Self {
+        let mut l = Lanes {
+            ox: [0.0; N],
+            oy: [0.0; N],
+            oz: [0.0; N],
+            dx: [0.0; N],
+            dy: [0.0; N],
+            dz: [0.0; N],
+            ix: [0.0; N],
+            iy: [0.0; N],
+            iz: [0.0; N],
+            t_min: [0.0; N],
+        };
+        for i in 0..N {
+            let r = rays.get(i).unwrap_or(&rays[0]);
+            let t_min = if t_min_zero { 0.0 } else { r.t_min };
+            let ray = Ray::new(r.origin.into(), r.direction.into(), t_min, r.t_max);
+            l.ox[i] = ray.origin.x;
+            l.oy[i] = ray.origin.y;
+            l.oz[i] = ray.origin.z;
+            l.dx[i] = ray.direction.x;
+            l.dy[i] = ray.direction.y;
+            l.dz[i] = ray.direction.z;
+            l.ix[i] = ray.inv_direction.x;
+            l.iy[i] = ray.inv_direction.y;
+            l.iz[i] = ray.inv_direction.z;
+            l.t_min[i] = t_min;
+        }
+        l
+    }
+}
+
+/// obvhs's `Aabb::intersect_ray` in every lane: the entry distance (or
+/// infinity on a miss), and the mask of lanes whose entry is `<= t_max`
+/// (`INCLUSIVE`) or `< t_max`.
+#[inline(always)]
+fn boxes<const N: usize, const INCLUSIVE: bool>(
+    node: &Bvh2Node,
+    l: &Lanes<N>,
+    t_max: &[f32; N],
+) -> ([f32; N], u32) {
+    let (lo, hi) = (node.aabb.min, node.aabb.max);
+    let mut near = [0.0f32; N];
+    let mut hit = [false; N];
+    for i in 0..N {
+        let x1 = (lo.x - l.ox[i]) * l.ix[i];
+        let x2 = (hi.x - l.ox[i]) * l.ix[i];
+        let y1 = (lo.y - l.oy[i]) * l.iy[i];
+        let y2 = (hi.y - l.oy[i]) * l.iy[i];
+        let z1 = (lo.z - l.oz[i]) * l.iz[i];
+        let z2 = (hi.z - l.oz[i]) * l.iz[i];
+        let n = max_f(max_f(min_f(x1, x2), min_f(y1, y2)), min_f(z1, z2));
+        let f = min_f(min_f(max_f(x1, x2), max_f(y1, y2)), max_f(z1, z2));
+        let within = if INCLUSIVE {
+            n <= t_max[i]
+        } else {
+            n < t_max[i]
+        };
+        hit[i] = (f >= n) & (f >= 0.0) & within;
+        near[i] = if (f >= n) & (f >= 0.0) {
+            n
+        } else {
+            f32::INFINITY
+        };
+    }
+    (near, bits(&hit))
+}
+
+/// `a.min(b)` without NaN handling (none can occur in the slab test: the
+/// inverse direction is finite): one `minps`.
+#[inline(always)]
+fn min_f(a: f32, b: f32) -> f32 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// `a.max(b)` without NaN handling (as [`min_f`]).
+#[inline(always)]
+fn max_f(a: f32, b: f32) -> f32 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+/// The lanes that are `true`, as bits.
+#[inline(always)]
+fn bits<const N: usize>(b: &[bool; N]) -> u32 {
+    let mut m = 0u32;
+    for (i, &x) in b.iter().enumerate() {
+        m |= u32::from(x) << i;
+    }
+    m
+}
+
+/// obvhs's `RtTriangle::intersect` in every lane, operation for operation
+/// (glam's cross: `a.y·b.z − b.y·a.z`, ...; dot: `(x·x' + y·y') + z·z'`):
+/// `t` where the lane's ray meets the triangle within `[t_min, t_max]`,
+/// infinity elsewhere.
+#[inline(always)]
+fn triangle<const N: usize>(tri: &RtTriangle, l: &Lanes<N>, t_max: &[f32; N]) -> [f32; N] {
+    let mut out = [f32::INFINITY; N];
+    for i in 0..N {
+        let cx = tri.v0.x - l.ox[i];
+        let cy = tri.v0.y - l.oy[i];
+        let cz = tri.v0.z - l.oz[i];
+        let (dx, dy, dz) = (l.dx[i], l.dy[i], l.dz[i]);
+        // r = d × c
+        let rx = dy * cz - cy * dz;
+        let ry = dz * cx - cz * dx;
+        let rz = dx * cy - cx * dy;
+        let inv_det = 1.0 / (tri.ng.x * dx + tri.ng.y * dy + tri.ng.z * dz);
+        let u = (rx * tri.e2.x + ry * tri.e2.y + rz * tri.e2.z) * inv_det;
+        let v = (rx * tri.e1.x + ry * tri.e1.y + rz * tri.e1.z) * inv_det;
+        let w = 1.0 - u - v;
+        let signs = u.to_bits() | v.to_bits() | w.to_bits();
+        let valid = (inv_det != 0.0) & (signs & 0x8000_0000 == 0);
+        let t = (tri.ng.x * cx + tri.ng.y * cy + tri.ng.z * cz) * inv_det;
+        out[i] = if valid & (t >= l.t_min[i]) & (t <= t_max[i]) {
+            t
+        } else {
+            f32::INFINITY
+        };
+    }
+    out
+}
+
+/// The same test through obvhs's own code, ray by ray: used when glam is
+/// compiled with fused multiply-add (`target-feature=+fma`), whose fused
+/// `cross` the lane code above does not reproduce.
+#[cfg(target_feature = "fma")]
+#[inline(always)]
+fn triangle_obvhs<const N: usize>(tri: &RtTriangle, l: &Lanes<N>, t_max: &[f32; N]) -> [f32; N] {
+    let mut out = [f32::INFINITY; N];
+    for i in 0..N {
+        let ray = Ray {
+            origin: glam::Vec3A::new(l.ox[i], l.oy[i], l.oz[i]),
+            direction: glam::Vec3A::new(l.dx[i], l.dy[i], l.dz[i]),
+            inv_direction: glam::Vec3A::new(l.ix[i], l.iy[i], l.iz[i]),
+            tmin: l.t_min[i],
+            tmax: t_max[i],
+        };
+        out[i] = tri.intersect(&ray);
+    }
+    out
+}
+
+#[inline(always)]
+fn tri_test<const N: usize>(tri: &RtTriangle, l: &Lanes<N>, t_max: &[f32; N]) -> [f32; N] {
+    #[cfg(target_feature = "fma")]
+    {
+        triangle_obvhs(tri, l, t_max)
+    }
+    #[cfg(not(target_feature = "fma"))]
+    {
+        triangle(tri, l, t_max)
+    }
+}
+
+/// Per-lane closest-hit state.
+struct Best<const N: usize> {
+    t: [f32; N],
+    id: [u32; N],
+    /// How far a box may start and still be entered: `t` plus
+    /// [`MARGIN`] of it.
+    limit: [f32; N],
+    /// Lanes to trace again alone: their best `t` was met by a second
+    /// triangle, or lies before the entry of its own leaf's box.
+    redo: u32,
+}
+
+/// The relative margin past a lane's best `t` within which boxes are still
+/// entered (1/1024): rounding puts a triangle's `t` a few ulps before its
+/// box's entry distance at worst (where the hit lies on the box's face), and
+/// such a triangle must still be found to see whether the single ray would
+/// have missed it.
+const MARGIN: f32 = 1.0 / 1024.0;
+
+/// `t` grown by [`MARGIN`] (infinity stays infinite).
+#[inline(always)]
+fn limit_of(t: f32) -> f32 {
+    t + t.abs() * MARGIN
+}
+
+/// Tests a leaf's triangles against the lanes in `mask`; `entry` is each
+/// lane's entry distance into the leaf's box.
+#[inline(always)]
+fn leaf_closest<const N: usize>(
+    node: &Bvh2Node,
+    entry: &[f32; N],
+    tris: &[RtTriangle],
+    l: &Lanes<N>,
+    mask: u32,
+    best: &mut Best<N>,
+) {
+    let first = node.first_index as usize;
+    let count = node.prim_count as usize;
+    let mut any = false;
+    for (k, tri) in tris[first..first + count].iter().enumerate() {
+        let id = (first + k) as u32;
+        let t = tri_test(tri, l, &best.t);
+        let mut closer = [false; N];
+        let mut equal = [false; N];
+        let mut early = [false; N];
+        for i in 0..N {
+            let on = (mask >> i) & 1 != 0;
+            closer[i] = on & (t[i] < best.t[i]);
+            equal[i] = on & (t[i] == best.t[i]) & (best.id[i] != u32::MAX);
+            early[i] = closer[i] & (t[i] < entry[i]);
+            if closer[i] {
+                best.t[i] = t[i];
+                best.id[i] = id;
+            }
+        }
+        let closer = bits(&closer);
+        any |= closer != 0;
+        best.redo = (best.redo & !closer) | bits(&equal) | bits(&early);
+    }
+    if any {
+        for i in 0..N {
+            best.limit[i] = limit_of(best.t[i]);
+        }
+    }
+}
+
+/// Closest hits of the lanes in `active` (ties and early hits marked in
+/// `best.redo`).
+#[inline(always)]
+fn closest<const N: usize>(
+    bvh: &Bvh2,
+    tris: &[RtTriangle],
+    l: &Lanes<N>,
+    active: u32,
+    best: &mut Best<N>,
+) {
+    let nodes = &bvh.nodes;
+    let Some(root) = nodes.first() else {
+        return;
+    };
+    let (t_root, m) = boxes::<N, true>(root, l, &best.limit);
+    let m = m & active;
+    if m == 0 {
+        return;
+    }
+    if root.prim_count > 0 {
+        leaf_closest(root, &t_root, tris, l, m, best);
+        return;
+    }
+    let mut stack = [MaybeUninit::<(u32, u32)>::uninit(); STACK];
+    let mut sp = 0usize;
+    let mut current = (root.first_index, m);
+    loop {
+        let (index, mask) = current;
+        let a = &nodes[index as usize];
+        let b = &nodes[index as usize + 1];
+        let (ta, ma) = boxes::<N, true>(a, l, &best.limit);
+        let (tb, mb) = boxes::<N, true>(b, l, &best.limit);
+        let (ma, mb) = (ma & mask, mb & mask);
+        // Nearer child first, as the first lane that hits both sees them.
+        let both = ma & mb;
+        let swap = both != 0 && {
+            let k = both.trailing_zeros() as usize;
+            ta[k] > tb[k]
+        };
+        let (n1, t1, m1, n2, t2, mut m2) = if swap {
+            (b, tb, mb, a, ta, ma)
+        } else {
+            (a, ta, ma, b, tb, mb)
+        };
+        let mut go1 = 0;
+        if m1 != 0 {
+            if n1.prim_count > 0 {
+                leaf_closest(n1, &t1, tris, l, m1, best);
+                // The far child again, against the nearer hits.
+                let mut within = [false; N];
+                for i in 0..N {
+                    within[i] = t2[i] <= best.limit[i];
+                }
+                m2 &= bits(&within);
+            } else {
+                go1 = m1;
+            }
+        }
+        let mut go2 = 0;
+        if m2 != 0 {
+            if n2.prim_count > 0 {
+                leaf_closest(n2, &t2, tris, l, m2, best);
+            } else {
+                go2 = m2;
+            }
+        }
+        current = match (go1 != 0, go2 != 0) {
+            (true, true) => {
+                stack[sp].write((n2.first_index, go2));
+                sp += 1;
+                (n1.first_index, go1)
+            }
+            (true, false) => (n1.first_index, go1),
+            (false, true) => (n2.first_index, go2),
+            (false, false) => {
+                if sp == 0 {
+                    return;
+                }
+                sp -= 1;
+                // SAFETY: written before `sp` was raised past it.
+                unsafe { stack[sp].assume_init() }
+            }
+        };
+    }
+}
+
+/// Occlusion of the lanes in `active` against the triangles `keep` accepts:
+/// the occluded lanes.
+#[inline(always)]
+fn occluded<const N: usize>(
+    bvh: &Bvh2,
+    tris: &[RtTriangle],
+    keep: impl Fn(usize) -> bool,
+    l: &Lanes<N>,
+    t_max: &[f32; N],
+    active: u32,
+) -> u32 {
+    let nodes = &bvh.nodes;
+    let Some(root) = nodes.first() else {
+        return 0;
+    };
+    let mut alive = boxes::<N, false>(root, l, t_max).1 & active;
+    if alive == 0 {
+        return 0;
+    }
+    let mut occl = 0u32;
+    // Tests a leaf; false when every lane is done.
+    let mut leaf = |node: &Bvh2Node, mask: u32, alive: &mut u32| -> bool {
+        let first = node.first_index as usize;
+        let count = node.prim_count as usize;
+        let mut mask = mask & *alive;
+        for (k, tri) in tris[first..first + count].iter().enumerate() {
+            if mask == 0 {
+                break;
+            }
+            if !keep(first + k) {
+                continue;
+            }
+            let t = tri_test(tri, l, t_max);
+            let mut hit = [false; N];
+            for i in 0..N {
+                hit[i] = t[i] < t_max[i];
+            }
+            let hit = bits(&hit) & mask;
+            occl |= hit;
+            mask &= !hit;
+            *alive &= !hit;
+        }
+        *alive != 0
+    };
+    if root.prim_count > 0 {
+        leaf(root, alive, &mut alive);
+        return occl;
+    }
+    let mut stack = [MaybeUninit::<(u32, u32)>::uninit(); STACK];
+    let mut sp = 0usize;
+    let mut current = (root.first_index, alive);
+    loop {
+        let (index, mask) = current;
+        let mask = mask & alive;
+        let a = &nodes[index as usize];
+        let b = &nodes[index as usize + 1];
+        let (ta, ma) = boxes::<N, false>(a, l, t_max);
+        let (tb, mb) = boxes::<N, false>(b, l, t_max);
+        let (ma, mb) = (ma & mask, mb & mask);
+        let both = ma & mb;
+        let swap = both != 0 && {
+            let k = both.trailing_zeros() as usize;
+            ta[k] > tb[k]
+        };
+        let (n1, m1, n2, mut m2) = if swap { (b, mb, a, ma) } else { (a, ma, b, mb) };
+        let mut go1 = 0;
+        if m1 != 0 {
+            if n1.prim_count > 0 {
+                if !leaf(n1, m1, &mut alive) {
+                    return occl;
+                }
+                m2 &= alive;
+            } else {
+                go1 = m1;
+            }
+        }
+        let mut go2 = 0;
+        if m2 != 0 {
+            if n2.prim_count > 0 {
+                if !leaf(n2, m2, &mut alive) {
+                    return occl;
+                }
+                go1 &= alive;
+            } else {
+                go2 = m2;
+            }
+        }
+        current = match (go1 != 0, go2 != 0) {
+            (true, true) => {
+                stack[sp].write((n2.first_index, go2));
+                sp += 1;
+                (n1.first_index, go1)
+            }
+            (true, false) => (n1.first_index, go1),
+            (false, true) => (n2.first_index, go2),
+            (false, false) => loop {
+                if sp == 0 {
+                    return occl;
+                }
+                sp -= 1;
+                // SAFETY: written before `sp` was raised past it.
+                let next = unsafe { stack[sp].assume_init() };
+                if next.1 & alive != 0 {
+                    break next;
+                }
+            },
+        };
+    }
+}
+
+/// One packet of closest hits (`rays.len() <= N`), written to `hits`.
+#[inline(always)]
+fn closest_packet<const N: usize>(scene: &Scene, rays: &[PacketRay], hits: &mut [Option<Hit>]) {
+    let Some((bvh, tris, _)) = scene.bvh_parts() else {
+        hits.fill(None);
+        return;
+    };
+    let l = Lanes::<N>::new(rays, false);
+    let mut best = Best {
+        t: [0.0; N],
+        id: [u32::MAX; N],
+        limit: [0.0; N],
+        redo: 0,
+    };
+    for i in 0..N {
+        best.t[i] = rays.get(i).map_or(f32::NEG_INFINITY, |r| r.t_max);
+        best.limit[i] = limit_of(best.t[i]);
+    }
+    let active = if rays.len() >= 32 {
+        u32::MAX
+    } else {
+        (1u32 << rays.len()) - 1
+    };
+    closest(bvh, tris, &l, active, &mut best);
+    for (i, (r, h)) in rays.iter().zip(hits.iter_mut()).enumerate() {
+        *h = if (best.redo >> i) & 1 != 0 {
+            scene.intersect(r.origin, r.direction, r.t_min, r.t_max)
+        } else if best.id[i] == u32::MAX {
+            None
+        } else {
+            Some(Hit {
+                t: best.t[i],
+                triangle: best.id[i],
+            })
+        };
+    }
+}
+
+/// One packet of occlusion queries (`rays.len() <= N`).
+#[inline(always)]
+fn occluded_packet<const N: usize>(
+    scene: &Scene,
+    rays: &[PacketRay],
+    mask: &[bool],
+    out: &mut [bool],
+) {
+    let Some((bvh, tris, objects)) = scene.bvh_parts() else {
+        out.fill(false);
+        return;
+    };
+    let l = Lanes::<N>::new(rays, true);
+    let mut t_max = [f32::NEG_INFINITY; N];
+    for (t, r) in t_max.iter_mut().zip(rays) {
+        *t = r.t_max;
+    }
+    let active = (1u32 << rays.len()) - 1;
+    let keep = |id: usize| mask.get(objects[id] as usize).copied().unwrap_or(false);
+    let occl = occluded(bvh, tris, keep, &l, &t_max, active);
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = (occl >> i) & 1 != 0;
+    }
+}
+
+/// Every packet of `rays` (`PACKET_SIZE` at a time, 8 for a short tail).
+#[inline(always)]
+fn all_closest(scene: &Scene, rays: &[PacketRay], hits: &mut [Option<Hit>]) {
+    for (r, h) in rays.chunks(PACKET_SIZE).zip(hits.chunks_mut(PACKET_SIZE)) {
+        if r.len() <= 8 {
+            closest_packet::<8>(scene, r, h);
+        } else {
+            closest_packet::<PACKET_SIZE>(scene, r, h);
+        }
+    }
+}
+
+#[inline(always)]
+fn all_occluded(scene: &Scene, rays: &[PacketRay], mask: &[bool], out: &mut [bool]) {
+    for (r, o) in rays.chunks(PACKET_SIZE).zip(out.chunks_mut(PACKET_SIZE)) {
+        if r.len() <= 8 {
+            occluded_packet::<8>(scene, r, mask, o);
+        } else {
+            occluded_packet::<PACKET_SIZE>(scene, r, mask, o);
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn all_closest_avx(scene: &Scene, rays: &[PacketRay], hits: &mut [Option<Hit>]) {
+    all_closest(scene, rays, hits);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn all_occluded_avx(scene: &Scene, rays: &[PacketRay], mask: &[bool], out: &mut [bool]) {
+    all_occluded(scene, rays, mask, out);
+}
+
+impl Scene {
+    /// The closest hit of every ray in `rays`, as [`Scene::intersect`]
+    /// would return it (same `t` bit for bit, same triangle), written to
+    /// `hits[i]` (`None` on a miss). The rays are traced in packets of
+    /// [`PACKET_SIZE`] consecutive rays, so neighbours should be coherent
+    /// (a 4 × 4 block of pixels of one camera): that is where it is faster
+    /// than single rays. Each ray: `direction` unit and finite, `t` in
+    /// `[t_min, t_max]` (world units).
+    ///
+    /// # Panics
+    /// If `hits` is shorter than `rays`.
+    pub fn intersect_packet(&self, rays: &[PacketRay], hits: &mut [Option<Hit>]) {
+        assert!(hits.len() >= rays.len(), "one hit per ray");
+        let hits = &mut hits[..rays.len()];
+        if rays.is_empty() {
+            return;
+        }
+        if self
+            .bvh_parts()
+            .is_some_and(|(b, _, _)| b.max_depth > STACK)
+        {
+            for (r, h) in rays.iter().zip(hits) {
+                *h = self.intersect(r.origin, r.direction, r.t_min, r.t_max);
+            }
+            return;
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX (checked at run time).
+            return unsafe { all_closest_avx(self, rays, hits) };
+        }
+        all_closest(self, rays, hits);
+    }
+
+    /// Whether each ray of `rays` is blocked by one of the objects marked
+    /// in `mask` (indexed by object, as [`Scene::occluded_masked`]) within
+    /// `t` in `(0, t_max)` (world units; `t_min` is not used), as
+    /// `occluded_masked` answers it, written to `occluded[i]`. Traced in
+    /// packets of [`PACKET_SIZE`] consecutive rays (coherent neighbours,
+    /// e.g. shadow rays from a block of pixels toward one light).
+    ///
+    /// # Panics
+    /// If `occluded` is shorter than `rays`.
+    pub fn occluded_packet(&self, rays: &[PacketRay], mask: &[bool], occluded: &mut [bool]) {
+        assert!(occluded.len() >= rays.len(), "one answer per ray");
+        let occluded = &mut occluded[..rays.len()];
+        if rays.is_empty() {
+            return;
+        }
+        if self
+            .bvh_parts()
+            .is_some_and(|(b, _, _)| b.max_depth > STACK)
+        {
+            for (r, o) in rays.iter().zip(occluded) {
+                *o = self.occluded_masked(r.origin, r.direction, r.t_max, mask);
+            }
+            return;
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX (checked at run time).
+            return unsafe { all_occluded_avx(self, rays, mask, occluded) };
+        }
+        all_occluded(self, rays, mask, occluded);
+    }
+}

@@ -8,8 +8,8 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use glam::{Vec2, Vec3};
 use lightrig::{
     BlockerDesc, BlockerParams, Channel, ColorSpace, CutParams, ImageCache, Light, LightDesc,
-    LightParams, Placement, Resources, ShadowDesc, ShadowMethod, ShapeParams, SideEdges,
-    TextureDesc, TextureKind, Wrap,
+    LightParams, NoOcclusion, Placement, PointLanes, Resources, ShadowDesc, ShadowMethod,
+    ShapeParams, SideEdges, TextureDesc, TextureKind, Wrap, LANES,
 };
 use shadowmap::DepthMap;
 use std::hint::black_box;
@@ -172,6 +172,22 @@ fn run(light: &Light, pts: &[Vec3]) -> f32 {
     sum
 }
 
+/// [`run`] through [`Light::illuminate_lanes`], 8 points per call, from
+/// the same points laid out in lanes (as a renderer hands them over).
+#[inline(never)]
+fn run_lanes(light: &Light, pts: &[PointLanes]) -> f32 {
+    let mut sum = 0.0f32;
+    for p in pts {
+        let lit = light.illuminate_lanes(black_box(p), &NoOcclusion);
+        for i in 0..LANES {
+            if lit.lit >> i & 1 == 1 {
+                sum += lit.color[0][i];
+            }
+        }
+    }
+    sum
+}
+
 fn bench(c: &mut Criterion) {
     let pts = points(4096);
     let blockers = cards();
@@ -233,6 +249,7 @@ fn bench(c: &mut Criterion) {
     let (issue10, _dir) = issue10(&blockers);
     assert_eq!(issue10.stage_count(), 6);
 
+    let lanes: Vec<PointLanes> = pts.chunks(LANES).map(PointLanes::from_points).collect();
     let mut g = c.benchmark_group("illuminate");
     g.throughput(criterion::Throughput::Elements(pts.len() as u64));
     for (name, light) in [
@@ -247,6 +264,9 @@ fn bench(c: &mut Criterion) {
                 |_| black_box(run(light, &pts)),
                 BatchSize::SmallInput,
             )
+        });
+        g.bench_function(format!("{name}_lanes"), |b| {
+            b.iter(|| black_box(run_lanes(light, &lanes)))
         });
     }
     g.finish();

@@ -90,7 +90,10 @@ pub mod resources;
 pub mod rig;
 pub mod select;
 
-pub use light::{shadow_camera, window_frame, Factors, Illumination, Light, LightError, Probe};
+pub use light::{
+    shadow_camera, window_frame, Factors, Illumination, IlluminationLanes, Light, LightError,
+    PointLanes, Probe, LANES,
+};
 pub use params::*;
 pub use projector::ImageCache;
 pub use resources::{NoOcclusion, Occluder, Resources, ShadowTarget};

@@ -30,6 +30,9 @@ use std::f32::consts::FRAC_PI_2;
 use std::sync::Arc;
 use superellipse::{Edges, Superellipse};
 
+mod lanes;
+pub use lanes::{IlluminationLanes, PointLanes, LANES};
+
 /// What a light delivers at a point: Fig. 24's "color and direction of the
 /// incident ray", plus the extra channels of section 2.7.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -288,12 +288,33 @@ impl DepthMap {
     }
 
     /// The stored depth slope `G` (frame units per texel) at the texel
-    /// nearest `(u, v)`, clamped into the map (see [`ShadowFilter`]).
+    /// nearest `(u, v)`, clamped into the map (see [`ShadowFilter`]), read
+    /// from the map's slope table (built on the first call).
+    #[inline]
     fn slope_near(&self, u: f32, v: f32) -> f32 {
-        let (w, h) = (self.width() as i64, self.height() as i64);
+        let (w, h) = (self.width() as usize, self.height() as usize);
         // Clamped to the map first, so truncation rounds (no libm call).
-        let x = ((u.clamp(0.0, (w - 1) as f32) + 0.5) as i64).min(w - 1);
-        let y = ((v.clamp(0.0, (h - 1) as f32) + 0.5) as i64).min(h - 1);
+        let x = ((u.clamp(0.0, (w - 1) as f32) + 0.5) as usize).min(w - 1);
+        let y = ((v.clamp(0.0, (h - 1) as f32) + 0.5) as usize).min(h - 1);
+        self.slopes.get_or_init(|| self.slope_table())[y * w + x]
+    }
+
+    /// `G` at every texel, row-major: [`DepthMap::slope_at`] over the map.
+    #[cold]
+    fn slope_table(&self) -> Vec<f32> {
+        let (w, h) = (i64::from(self.width()), i64::from(self.height()));
+        (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .map(|(x, y)| self.slope_at(x, y))
+            .collect()
+    }
+
+    /// The stored depth slope `G` (frame units per texel) at texel `(x,
+    /// y)` (inside the map): `|gx| + |gy|`, each the smaller finite
+    /// difference to a neighbour along its axis (see [`ShadowFilter`]); 0
+    /// where the texel sees nothing.
+    fn slope_at(&self, x: i64, y: i64) -> f32 {
+        let (w, h) = (i64::from(self.width()), i64::from(self.height()));
         let at = |x: i64, y: i64| -> Option<f32> {
             (x >= 0 && y >= 0 && x < w && y < h).then(|| self.depths()[(y * w + x) as usize])
         };

@@ -73,4 +73,4 @@ pub use clip::soft_clip;
 pub use error::ShapeError;
 pub use falloff::EdgeCurve;
 pub use ray::{norm, ray_param};
-pub use shape::{Edges, Superellipse};
+pub use shape::{Edges, Superellipse, LANES};

@@ -3,6 +3,7 @@
 
 use falloff::EdgeCurve;
 use glam::Vec2;
+use wide::{f32x8, CmpGe, CmpGt, CmpLt};
 
 use crate::clip::soft_clip;
 use crate::error::ShapeError;
@@ -106,6 +107,10 @@ struct Quick {
 /// quotients of [`soft_clip`], so that a point they decide gets exactly
 /// the value the full computation gives.
 const QUICK_MARGIN: f32 = 1e-5;
+
+/// The number of points [`Superellipse::clip_lanes`] clips at once: 8, one
+/// AVX register of `f32`s (two SSE registers in the portable build).
+pub const LANES: usize = 8;
 
 impl Superellipse {
     /// A superellipse with inner radii `width` (x) and `height` (y), soft
@@ -318,6 +323,61 @@ impl Superellipse {
             }
         }
         slow_clip(p, self.inner(), Vec2::new(outer_x, outer_y), d, self.curve)
+    }
+
+    /// [`Superellipse::clip`] of [`LANES`] points at once, `(x[i], y[i])`
+    /// each: bit for bit the same values (property test
+    /// `quick::clip_lanes_is_clip`). The quick tests run over all lanes
+    /// together, without branches, so that the compiler can keep them in
+    /// SIMD registers; only the lanes they leave undecided (in the soft
+    /// edge, or NaN) go through [`Superellipse::clip`] one by one.
+    #[inline]
+    #[must_use]
+    pub fn clip_lanes(&self, x: &[f32; LANES], y: &[f32; LANES]) -> [f32; LANES] {
+        let q = &self.quick;
+        let d = self.roundness;
+        let (px, py) = (f32x8::new(*x), f32x8::new(*y));
+        let (ax, ay) = (px.abs(), py.abs());
+        let zero = f32x8::ZERO;
+        let (pos_x, pos_y) = (px.cmp_ge(zero), py.cmp_ge(zero));
+        let side = |pos: f32x8, a: f32, b: f32| pos.blend(f32x8::splat(a), f32x8::splat(b));
+        let outer_x = side(pos_x, q.outer_pos.x, q.outer_neg.x);
+        let outer_y = side(pos_y, q.outer_pos.y, q.outer_neg.y);
+        // The same tests, in the same order, as `clip`.
+        let beyond = ax.cmp_ge(outer_x) | ay.cmp_ge(outer_y);
+        let (outside, inside) = if d == 1.0 {
+            let u = ax * side(pos_x, q.inv_outer_pos.x, q.inv_outer_neg.x);
+            let v = ay * side(pos_y, q.inv_outer_pos.y, q.inv_outer_neg.y);
+            let s = ax * f32x8::splat(q.inv_inner.x);
+            let t = ay * f32x8::splat(q.inv_inner.y);
+            (
+                beyond | (u * u + v * v).cmp_gt(f32x8::splat(1.0 + QUICK_MARGIN)),
+                (s * s + t * t).cmp_lt(f32x8::splat(1.0 - QUICK_MARGIN)),
+            )
+        } else if d == 0.0 {
+            (
+                beyond,
+                ax.cmp_lt(f32x8::splat(self.width)) & ay.cmp_lt(f32x8::splat(self.height)),
+            )
+        } else {
+            let k = f32x8::splat(1.0 + 0.415 * d);
+            let limit = f32x8::splat(0.998);
+            (
+                beyond,
+                (ax * f32x8::splat(q.inv_inner.x) * k).cmp_lt(limit)
+                    & (ay * f32x8::splat(q.inv_inner.y) * k).cmp_lt(limit),
+            )
+        };
+        let one = inside & !outside;
+        let mut out = one.blend(f32x8::ONE, zero).to_array();
+        // The soft edge (and NaN): neither test decided.
+        let mut undecided = !(outside | inside).move_mask() & 0xff;
+        while undecided != 0 {
+            let i = undecided.trailing_zeros() as usize;
+            out[i] = self.clip(Vec2::new(x[i], y[i]));
+            undecided &= undecided - 1;
+        }
+        out
     }
 
     /// How far `p` is from the centre toward the outer curve: 0 at the

@@ -87,3 +87,53 @@ fn special_points_are_soft_clip() {
         }
     }
 }
+
+/// A coordinate for the lanes test: anywhere, near the radii (where the
+/// quick tests' margin matters), on an axis, or not finite.
+fn lane_coordinate() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        4 => -6.0f32..6.0,
+        2 => (0.0f32..5.0, 0.999f32..1.001, any::<bool>()).prop_map(|(r, l, neg)| {
+            if neg { -r * l } else { r * l }
+        }),
+        1 => Just(0.0f32),
+        1 => Just(-0.0f32),
+        1 => Just(f32::NAN),
+        1 => Just(f32::INFINITY),
+        1 => Just(f32::NEG_INFINITY),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2048))]
+
+    /// `clip_lanes` gives every lane `clip`'s bits, whichever lanes the
+    /// quick tests decide.
+    #[test]
+    fn clip_lanes_is_clip(
+        s in any_shape(),
+        xs in proptest::array::uniform8(lane_coordinate()),
+        ys in proptest::array::uniform8(lane_coordinate()),
+        near in proptest::array::uniform8(0.0f32..=std::f32::consts::FRAC_PI_2),
+        on in proptest::array::uniform8(0u8..4),
+    ) {
+        // Some lanes on the inner or outer curve (scaled by ~1), the rest
+        // as drawn.
+        let mut x = xs;
+        let mut y = ys;
+        for i in 0..superellipse::LANES {
+            if on[i] < 2 {
+                let sign = Vec2::new(if xs[i] < 0.0 { -1.0 } else { 1.0 }, if ys[i] < 0.0 { -1.0 } else { 1.0 });
+                let radii = if on[i] == 0 { s.inner() } else { s.outer_for(sign) };
+                let p = sign * curve_point(radii.x, radii.y, s.roundness(), near[i]);
+                x[i] = p.x;
+                y[i] = p.y;
+            }
+        }
+        let lanes = s.clip_lanes(&x, &y);
+        for i in 0..superellipse::LANES {
+            let one = s.clip(Vec2::new(x[i], y[i]));
+            prop_assert_eq!(lanes[i].to_bits(), one.to_bits(), "lane {} at ({}, {}) for {:?}", i, x[i], y[i], s);
+        }
+    }
+}

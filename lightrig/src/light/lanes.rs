@@ -1,0 +1,326 @@
+//! [`Light::illuminate_lanes`]: the compiled stages at [`LANES`] points at
+//! once, stage by stage, with the arithmetic of [`Light::illuminate_with`]
+//! (so the same bits per point), in SIMD registers (`wide::f32x8`: one AVX
+//! register, or two SSE2 registers in the portable build): the transform
+//! into light space, the superellipse's quick tests, the color, the
+//! ultraviolet and the direction run for 8 points per instruction. The
+//! rare or table-driven stages (the clip's soft edge, blockers, textures,
+//! shadows, cuton/cutoff, falloff, beam) run per live lane with the scalar
+//! code. On x86-64 a copy compiled for AVX2 is chosen at run time when the
+//! processor has it; the default build stays portable.
+
+use super::{falloff_factor, Illumination, Light, Source};
+use crate::resources::Occluder;
+use glam::Vec3;
+use wide::{f32x8, CmpGt, CmpLe};
+
+/// The number of points [`Light::illuminate_lanes`] evaluates together (the
+/// lanes of [`superellipse::Superellipse::clip_lanes`]).
+pub const LANES: usize = superellipse::LANES;
+
+/// A bit per lane, lane `i` at bit `i`.
+const ALL: u32 = (1 << LANES) - 1;
+
+/// [`LANES`] world points, structure of arrays: point `i` is `(x[i], y[i],
+/// z[i])`, world units.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PointLanes {
+    /// World x of each point.
+    pub x: [f32; LANES],
+    /// World y of each point.
+    pub y: [f32; LANES],
+    /// World z of each point.
+    pub z: [f32; LANES],
+}
+
+impl PointLanes {
+    /// Up to [`LANES`] points; missing lanes repeat the first point (so
+    /// they cost nothing unusual), and an empty slice gives the origin.
+    #[must_use]
+    pub fn from_points(points: &[Vec3]) -> Self {
+        let first = points.first().copied().unwrap_or(Vec3::ZERO);
+        let at = |i: usize| points.get(i).copied().unwrap_or(first);
+        Self {
+            x: std::array::from_fn(|i| at(i).x),
+            y: std::array::from_fn(|i| at(i).y),
+            z: std::array::from_fn(|i| at(i).z),
+        }
+    }
+
+    /// Point `i` (`i < LANES`).
+    #[inline]
+    #[must_use]
+    pub fn point(&self, i: usize) -> Vec3 {
+        Vec3::new(self.x[i], self.y[i], self.z[i])
+    }
+}
+
+/// What a light delivers at [`LANES`] points ([`Light::illuminate_lanes`]),
+/// structure of arrays: lane `i` is lit when bit `i` of `lit` is set, and
+/// then its fields are [`Illumination`]'s; an unlit lane's fields are
+/// unspecified.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct IlluminationLanes {
+    /// Bit `i` set when lane `i` receives light (where
+    /// [`Light::illuminate_with`] gives `Some`).
+    pub lit: u32,
+    /// Linear RGB arriving, per channel then lane (`color[c][i]`).
+    pub color: [[f32; LANES]; 3],
+    /// The ultraviolet channel arriving, per lane.
+    pub ultraviolet: [f32; LANES],
+    /// Unit vector toward the light, per axis then lane.
+    pub to_light: [[f32; LANES]; 3],
+    /// World distance to the light (`f32::INFINITY` for parallel rays).
+    pub distance: [f32; LANES],
+}
+
+impl IlluminationLanes {
+    /// Lane `i` as [`Light::illuminate_with`] gives it: `None` when unlit.
+    #[inline]
+    #[must_use]
+    pub fn get(&self, i: usize) -> Option<Illumination> {
+        (self.lit >> i & 1 == 1).then(|| Illumination {
+            color: Vec3::new(self.color[0][i], self.color[1][i], self.color[2][i]),
+            ultraviolet: self.ultraviolet[i],
+            to_light: Vec3::new(
+                self.to_light[0][i],
+                self.to_light[1][i],
+                self.to_light[2][i],
+            ),
+            distance: self.distance[i],
+        })
+    }
+}
+
+impl Light {
+    /// [`Light::illuminate_with`] at the [`LANES`] points of `p` at once:
+    /// the same value per lane, bit for bit (property-tested in
+    /// `tests/lanes.rs`, in both builds), at a fraction of the cost per
+    /// point for the stages that run in SIMD lanes.
+    #[must_use]
+    pub fn illuminate_lanes<O: Occluder + ?Sized>(
+        &self,
+        p: &PointLanes,
+        occ: &O,
+    ) -> IlluminationLanes {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2 (checked just above).
+            return unsafe { self.lanes_avx2(p, occ) };
+        }
+        self.lanes(p, occ)
+    }
+
+    /// [`Light::illuminate_with`] at every point of `points`, into `out`
+    /// (`out[i]` for `points[i]`; the rest of `out` is left alone), through
+    /// [`Light::illuminate_lanes`]: the same values.
+    ///
+    /// # Panics
+    /// When `out` is shorter than `points`.
+    pub fn illuminate_many<O: Occluder + ?Sized>(
+        &self,
+        points: &[Vec3],
+        occ: &O,
+        out: &mut [Option<Illumination>],
+    ) {
+        assert!(
+            out.len() >= points.len(),
+            "illuminate_many: `out` is too short"
+        );
+        for (chunk, out) in points.chunks(LANES).zip(out.chunks_mut(LANES)) {
+            let lit = self.illuminate_lanes(&PointLanes::from_points(chunk), occ);
+            for (i, o) in out[..chunk.len()].iter_mut().enumerate() {
+                *o = lit.get(i);
+            }
+        }
+    }
+
+    /// [`Light::illuminate_lanes`] compiled for the baseline instruction
+    /// set only, whatever the processor (for tests of that build).
+    #[doc(hidden)]
+    #[must_use]
+    pub fn illuminate_lanes_portable<O: Occluder + ?Sized>(
+        &self,
+        p: &PointLanes,
+        occ: &O,
+    ) -> IlluminationLanes {
+        self.lanes(p, occ)
+    }
+
+    /// [`Light::lanes`] compiled for AVX2.
+    ///
+    /// # Safety
+    /// The processor must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn lanes_avx2<O: Occluder + ?Sized>(
+        &self,
+        p: &PointLanes,
+        occ: &O,
+    ) -> IlluminationLanes {
+        self.lanes(p, occ)
+    }
+
+    /// The stages of [`Light::evaluate`] (without fog) at `LANES` points.
+    /// Each lane does exactly the scalar code's arithmetic; a lane is dead
+    /// once the scalar code would have returned `None` (and its values are
+    /// then garbage that nothing reads).
+    #[inline(always)]
+    fn lanes<O: Occluder + ?Sized>(&self, p: &PointLanes, occ: &O) -> IlluminationLanes {
+        let mut out = IlluminationLanes::default();
+        if !self.enabled {
+            return out;
+        }
+        let k = &self.kernel;
+        // Light space: `Affine3A::transform_point3`'s sums, in its order.
+        let m = self.frame.frame_from_world();
+        let (cx, cy, cz, t) = (
+            m.matrix3.x_axis,
+            m.matrix3.y_axis,
+            m.matrix3.z_axis,
+            m.translation,
+        );
+        let (px, py, pz) = (f32x8::new(p.x), f32x8::new(p.y), f32x8::new(p.z));
+        let row = |a: f32, b: f32, c: f32, d: f32| {
+            f32x8::splat(a) * px + f32x8::splat(b) * py + f32x8::splat(c) * pz + f32x8::splat(d)
+        };
+        let (lxv, lyv, lzv) = (
+            row(cx.x, cy.x, cz.x, t.x),
+            row(cx.y, cy.y, cz.y, t.y),
+            row(cx.z, cy.z, cz.z, t.z),
+        );
+        let (lx, ly, lz) = (lxv.to_array(), lyv.to_array(), lzv.to_array());
+        let local = |i: usize| Vec3::new(lx[i], ly[i], lz[i]);
+        let mut atten = f32x8::ONE;
+        // Dead lanes, a bit each.
+        let mut dead = 0u32;
+        let dead_where = |a: f32x8| a.cmp_le(f32x8::ZERO).move_mask() as u32;
+        if let Some(c) = &k.cut {
+            let z = lz;
+            atten = f32x8::new(std::array::from_fn(|i| c.eval(z[i])));
+            dead = dead_where(atten);
+            if dead == ALL {
+                return out;
+            }
+        }
+        if let Some(s) = &self.shape {
+            let clip = if s.truncated {
+                let mut a = atten.to_array();
+                for i in live(dead) {
+                    a[i] = s.clip(local(i));
+                }
+                f32x8::new(a)
+            } else {
+                // `Shape::clip`: 0 at or behind the apex, else the unit
+                // section's clip of (x, y) / z − shear. Lanes behind the
+                // apex are sent beyond the outer curve, where the quick
+                // test answers 0 at once.
+                let behind = lzv.cmp_le(f32x8::ZERO);
+                let far = f32x8::splat(f32::INFINITY);
+                let wx = behind.blend(far, lxv / lzv - f32x8::splat(s.shear.x));
+                let wy = behind.blend(far, lyv / lzv - f32x8::splat(s.shear.y));
+                let clip = f32x8::new(s.unit.clip_lanes(&wx.to_array(), &wy.to_array()));
+                behind.blend(f32x8::ZERO, clip)
+            };
+            atten *= clip;
+            dead |= dead_where(atten);
+            if dead == ALL {
+                return out;
+            }
+        }
+        let mut filter = [[1.0f32; LANES]; 3];
+        if !(self.blockers.is_empty() && k.middle.is_empty()) {
+            let mut a = atten.to_array();
+            for i in live(dead) {
+                match self.filter_stages::<false, O>(p.point(i), occ, a[i]) {
+                    Some((ai, f)) => {
+                        a[i] = ai;
+                        (filter[0][i], filter[1][i], filter[2][i]) = (f.x, f.y, f.z);
+                    }
+                    None => dead |= 1 << i,
+                }
+            }
+            atten = f32x8::new(a);
+        }
+        if k.falloff.is_some() || k.beam.is_some() {
+            let mut a = atten.to_array();
+            for i in live(dead) {
+                if let Some(f) = &k.falloff {
+                    a[i] *= falloff_factor(f, self.falloff_distance(local(i)));
+                    if a[i] <= 0.0 {
+                        dead |= 1 << i;
+                        continue;
+                    }
+                }
+                if let Some(n) = k.beam {
+                    a[i] *= self.beam_factor_outlined(local(i), n);
+                    if a[i] <= 0.0 {
+                        dead |= 1 << i;
+                    }
+                }
+            }
+            atten = f32x8::new(a);
+        }
+        if dead == ALL {
+            return out;
+        }
+        // The color, the ultraviolet and the direction, in every lane.
+        let a = atten;
+        let [fr, fg, fb] = filter.map(f32x8::new);
+        let i = self.intensity;
+        let (r, g, b) = (
+            f32x8::splat(i.x) * fr * a,
+            f32x8::splat(i.y) * fg * a,
+            f32x8::splat(i.z) * fb * a,
+        );
+        out.ultraviolet =
+            (f32x8::splat(self.ultraviolet) * a * (fr + fg + fb) / f32x8::splat(3.0)).to_array();
+        // `color.max_element() <= 0`, with `f32::max`'s treatment of NaN
+        // (the other operand): no channel above 0, and not all NaN.
+        let zero = f32x8::ZERO;
+        let any_above = r.cmp_gt(zero) | g.cmp_gt(zero) | b.cmp_gt(zero);
+        let all_nan = r.is_nan() & g.is_nan() & b.is_nan();
+        let mut dark = !(any_above | all_nan).move_mask() as u32 & ALL;
+        let no_ultraviolet = self.ultraviolet <= 0.0;
+        if !no_ultraviolet {
+            dark = 0;
+        }
+        out.color = [r.to_array(), g.to_array(), b.to_array()];
+        let reached = match self.rays {
+            Source::Point(apex) => {
+                let dx = f32x8::splat(apex.x) - px;
+                let dy = f32x8::splat(apex.y) - py;
+                let dz = f32x8::splat(apex.z) - pz;
+                let d = (dx * dx + dy * dy + dz * dz).sqrt();
+                out.to_light = [
+                    (dx / d).to_array(),
+                    (dy / d).to_array(),
+                    (dz / d).to_array(),
+                ];
+                out.distance = d.to_array();
+                // `Light::direction`'s `None` at the apex (or NaN).
+                d.cmp_gt(zero).move_mask() as u32
+            }
+            Source::Direction(dir) => {
+                out.to_light = [[-dir.x; LANES], [-dir.y; LANES], [-dir.z; LANES]];
+                out.distance = [f32::INFINITY; LANES];
+                ALL
+            }
+        };
+        out.lit = !dead & !dark & reached & ALL;
+        out
+    }
+}
+
+/// The lanes whose bit is clear in `dead`, in order.
+#[inline(always)]
+fn live(dead: u32) -> impl Iterator<Item = usize> {
+    let mut bits = !dead & ALL;
+    std::iter::from_fn(move || {
+        (bits != 0).then(|| {
+            let i = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            i
+        })
+    })
+}

@@ -1,0 +1,234 @@
+//! `Light::illuminate_many` (8 points per step, SIMD-friendly) against
+//! `Light::illuminate_with` (one point): the same bits for every point, for
+//! lights using every stage it has a lane form for and those it runs per
+//! lane, with points inside, on the edges, behind the apex, at the apex
+//! and not finite.
+
+use glam::{Vec2, Vec3};
+use lightrig::{
+    BlockerDesc, BlockerParams, CutParams, Illumination, Light, LightDesc, LightParams, Placement,
+    PointLanes, Rays, ShapeParams, SideEdges, LANES,
+};
+use proptest::prelude::*;
+
+fn desc(params: LightParams, enabled: bool, blockers: Vec<String>) -> LightDesc {
+    LightDesc {
+        name: "key".into(),
+        enabled,
+        params: LightParams {
+            placement: Placement::LookAt {
+                from: Vec3::new(0.5, 4.0, 0.25),
+                to: Vec3::ZERO,
+                up: Vec3::Z,
+            },
+            ..params
+        },
+        blockers,
+        include: vec!["*".into()],
+        exclude: vec![],
+        ..LightDesc::default()
+    }
+}
+
+fn card() -> BlockerDesc {
+    BlockerDesc {
+        name: "card".into(),
+        params: BlockerParams {
+            center: Vec3::new(0.2, 2.0, 0.0),
+            normal: Vec3::Y,
+            up: Vec3::Z,
+            width: 0.4,
+            height: 0.3,
+            edges: SideEdges::symmetric(0.1, 0.1),
+            roundness: 0.5,
+            density: 0.7,
+            color: Vec3::new(0.2, 0.5, 1.0),
+            ..BlockerParams::default()
+        },
+    }
+}
+
+/// A light of any shape (none, a pyramid of roundness 0, 1 or between,
+/// sheared or truncated), with or without cutoff, falloff, beam, a blocker,
+/// color and ultraviolet, radial or parallel, on or off.
+fn any_light() -> impl Strategy<Value = Light> {
+    (
+        (
+            0u8..5,
+            0.05f32..1.5,
+            0.05f32..1.5,
+            0.0f32..0.5,
+            prop_oneof![Just(0.0f32), Just(1.0f32), 0.0f32..=1.0],
+            (-0.5f32..0.5, -0.5f32..0.5),
+        ),
+        (
+            prop::bool::ANY,
+            prop_oneof![Just(0.0f32), 0.5f32..3.0],
+            prop_oneof![Just(0.0f32), 0.5f32..3.0],
+            prop::bool::ANY,
+        ),
+        (
+            prop::bool::ANY,
+            prop::bool::ANY,
+            0.0f32..2.0,
+            prop::bool::ANY,
+        ),
+    )
+        .prop_map(
+            |(
+                (kind, w, h, e, d, (sx, sy)),
+                (cut, alpha, beam, block),
+                (parallel, enabled, uv, colored),
+            )| {
+                let shape = (kind > 0).then(|| ShapeParams {
+                    width: w,
+                    height: h,
+                    edges: SideEdges::symmetric(e, e * 0.5),
+                    roundness: d,
+                    shear: if kind >= 3 {
+                        Vec2::new(sx, sy)
+                    } else {
+                        Vec2::ZERO
+                    },
+                    lamp_width: if kind == 4 { 0.3 } else { 0.0 },
+                    lamp_height: if kind == 4 { 0.1 } else { 0.0 },
+                    ..ShapeParams::default()
+                });
+                let params = LightParams {
+                    shape,
+                    cut: CutParams {
+                        cutoff: cut.then_some(3.5),
+                        cutoff_edge: 0.5,
+                        cuton: cut.then_some(0.5),
+                        cuton_edge: 0.25,
+                        ..CutParams::default()
+                    },
+                    falloff: alpha,
+                    max_intensity: Some(3.0),
+                    beam_distribution: beam,
+                    rays: if parallel {
+                        Rays::Parallel
+                    } else {
+                        Rays::Radial
+                    },
+                    color: if colored {
+                        Vec3::new(1.0, 0.5, 0.0)
+                    } else {
+                        Vec3::ONE
+                    },
+                    ultraviolet: uv,
+                    ..LightParams::default()
+                };
+                let blockers = if block {
+                    vec!["card".to_string()]
+                } else {
+                    vec![]
+                };
+                Light::compile(&desc(params, enabled, blockers), &[card()]).unwrap()
+            },
+        )
+}
+
+/// Points around the light's cone, its apex, behind it, and not finite.
+fn point() -> impl Strategy<Value = Vec3> {
+    prop_oneof![
+        8 => (-3.0f32..3.0, -1.0f32..5.0, -3.0f32..3.0).prop_map(|(x, y, z)| Vec3::new(x, y, z)),
+        1 => Just(Vec3::new(0.5, 4.0, 0.25)),
+        1 => Just(Vec3::new(f32::NAN, 0.0, 0.0)),
+        1 => Just(Vec3::new(0.0, f32::INFINITY, 0.0)),
+    ]
+}
+
+fn bits(i: &Option<Illumination>) -> Option<[u32; 8]> {
+    i.map(|i| {
+        [
+            i.color.x.to_bits(),
+            i.color.y.to_bits(),
+            i.color.z.to_bits(),
+            i.ultraviolet.to_bits(),
+            i.to_light.x.to_bits(),
+            i.to_light.y.to_bits(),
+            i.to_light.z.to_bits(),
+            i.distance.to_bits(),
+        ]
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1024))]
+
+    #[test]
+    fn many_is_one_by_one(
+        l in any_light(),
+        // Not a multiple of LANES, so the last chunk is partial.
+        points in prop::collection::vec(point(), 1..(3 * LANES + 3)),
+    ) {
+        let mut out = vec![None; points.len() + 2];
+        // Past the points' end, `out` is left alone.
+        let sentinel = Some(Illumination { color: Vec3::ONE, ultraviolet: 7.0, to_light: Vec3::Z, distance: 1.0 });
+        out[points.len()] = sentinel;
+        l.illuminate_many(&points, &lightrig::NoOcclusion, &mut out);
+        for (i, p) in points.iter().enumerate() {
+            let one = l.illuminate(*p);
+            prop_assert_eq!(bits(&out[i]), bits(&one), "point {} {}", i, p);
+        }
+        prop_assert_eq!(bits(&out[points.len()]), bits(&sentinel));
+        // The baseline build (the default dispatches to AVX2 where there is
+        // one) gives the same.
+        for (c, chunk) in points.chunks(LANES).enumerate() {
+            let lanes = PointLanes::from_points(chunk);
+            let portable = l.illuminate_lanes_portable(&lanes, &lightrig::NoOcclusion);
+            let dispatched = l.illuminate_lanes(&lanes, &lightrig::NoOcclusion);
+            for i in 0..chunk.len() {
+                prop_assert_eq!(bits(&portable.get(i)), bits(&out[c * LANES + i]), "point {} {}", c * LANES + i, chunk[i]);
+                prop_assert_eq!(bits(&dispatched.get(i)), bits(&out[c * LANES + i]));
+            }
+        }
+    }
+}
+
+/// Most points of a lit cone are decided by the lanes' quick tests, some by
+/// the soft edge: both kinds agree over a dense grid, and there are many of
+/// each.
+#[test]
+fn a_dense_grid_through_a_cone() {
+    let params = LightParams {
+        shape: Some(ShapeParams {
+            width: 0.5,
+            height: 0.3,
+            edges: SideEdges::symmetric(0.2, 0.1),
+            ..ShapeParams::default()
+        }),
+        falloff: 2.0,
+        max_intensity: Some(3.0),
+        ..LightParams::default()
+    };
+    let l = Light::compile(&desc(params, true, vec![]), &[]).unwrap();
+    let points: Vec<Vec3> = (0..200 * 200)
+        .map(|k| {
+            Vec3::new(
+                (k % 200) as f32 / 50.0 - 2.0,
+                0.0,
+                (k / 200) as f32 / 50.0 - 2.0,
+            )
+        })
+        .collect();
+    let mut out = vec![None; points.len()];
+    l.illuminate_many(&points, &lightrig::NoOcclusion, &mut out);
+    let (mut full, mut edge) = (0, 0);
+    for (p, o) in points.iter().zip(&out) {
+        assert_eq!(bits(o), bits(&l.illuminate(*p)), "at {p}");
+        if let Some(i) = o {
+            let c = i.color.x * i.distance * i.distance;
+            if c > 0.999 {
+                full += 1;
+            } else {
+                edge += 1;
+            }
+        }
+    }
+    assert!(
+        full > 1000 && edge > 1000,
+        "{full} full, {edge} in the edge"
+    );
+}

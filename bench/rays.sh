@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Camera and shadow rays per second through our BVH (render::Scene, obvhs
-# BVH2) against Embree (../shared/peers/peer_embree.py, embreex), the same
+# BVH2; single rays and packets over 4x4 pixel blocks) against Embree (../shared/peers/peer_embree.py, embreex), the same
 # workload, in the same invocation, alternating, and prints a table with the
 # ratio ours / Embree.
 #
@@ -12,7 +12,10 @@
 # process does one discarded warm-up run and reports the median of `runs`;
 # ours and Embree's processes then alternate `rounds` times, and the table
 # gives the median over rounds and the range of the per-round ratios.
-# Ours: render/examples/rays.rs. Peer set-up: ../shared/peers/run_all.sh
+# Ours: render/examples/rays.rs, which times single rays (Scene::intersect,
+# Scene::occluded_masked) and packets (Scene::intersect_packet over 4x4 pixel
+# blocks, Scene::occluded_packet) alternating in one process, and fails
+# (status 1) if any packet ray's hit differs from its single ray's. Peer set-up: ../shared/peers/run_all.sh
 # (a venv under $PEERS_HOME, default ~/.cache/lightrig-peers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -50,7 +53,9 @@ for m in $MESHES; do
     rig=bench/peers_large.rig
   fi
   for r in $(seq "$ROUNDS"); do
-    "$BIN" "$rig" --mesh "$m" --runs "$RUNS" --threads "$THREADS" | grep '^RESULT' | sed "s/^RESULT/RESULT round=$r/" >> "$LOG"
+    "$BIN" "$rig" --mesh "$m" --runs "$RUNS" --threads "$THREADS" > "$OUT/rays_ours.txt" \
+      || { cat "$OUT/rays_ours.txt" >&2; echo "rays example failed (packet hits differ?)" >&2; exit 1; }
+    grep '^RESULT' "$OUT/rays_ours.txt" | sed "s/^RESULT/RESULT round=$r/" >> "$LOG"
     (cd "$PEERS" && "$PY" peer_embree.py --mesh "$m" --threads "$THREADS" --runs "$RUNS" --no-images) \
       | grep '^RESULT' | sed "s/^RESULT/RESULT round=$r/" >> "$LOG"
   done
@@ -60,8 +65,8 @@ done
   echo "# Camera rays against Embree, $(date -u '+%Y-%m-%d %H:%M UTC'), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "# 1920x1080, $THREADS threads; per process: median of $RUNS after a warm-up; $ROUNDS alternating rounds"
   echo
-  echo "| mesh | triangles | rays | ours M rays/s | Embree M rays/s | ours / Embree (median over rounds) | per-round ratios | BVH build ours / Embree |"
-  echo "|---|---|---|---|---|---|---|---|"
+  echo "| mesh | triangles | rays | ours single M rays/s | ours packets M rays/s | Embree M rays/s | single / Embree | **packets / Embree** | per-round ratios packets (single) | BVH build ours / Embree |"
+  echo "|---|---|---|---|---|---|---|---|---|---|"
   for m in $MESHES; do
     ours=$(grep "peer=lightrig" "$LOG" | grep "mesh=$m " || true)
     emb=$(grep "peer=embreex" "$LOG" | grep "mesh=$m " || true)
@@ -70,14 +75,16 @@ done
     be=$(while read -r l; do field "$l" bvh_build_s; done <<<"$emb" | median)
     for kind in primary shadow; do
       key=${kind}_Mrays_s
-      o=$(while read -r l; do field "$l" "$key"; done <<<"$ours" | median)
-      e=$(while read -r l; do field "$l" "$key"; done <<<"$emb" | median)
-      ratios=$(paste <(while read -r l; do field "$l" "$key"; done <<<"$ours") \
-                     <(while read -r l; do field "$l" "$key"; done <<<"$emb") \
-               | awk '{printf "%s%.2f", (NR>1?" ":""), $1/$2}')
+      col() { while read -r l; do field "$l" "$1"; done <<<"$2"; }
+      o=$(col "$key" "$ours" | median)
+      op=$(col "packet_$key" "$ours" | median)
+      e=$(col "$key" "$emb" | median)
+      ratios=$(paste <(col "$key" "$ours") <(col "$key" "$emb") | awk '{printf "%s%.2f", (NR>1?" ":""), $1/$2}')
+      pratios=$(paste <(col "packet_$key" "$ours") <(col "$key" "$emb") | awk '{printf "%s%.2f", (NR>1?" ":""), $1/$2}')
       rmed=$(tr ' ' '\n' <<<"$ratios" | median)
+      pmed=$(tr ' ' '\n' <<<"$pratios" | median)
       label=$([ "$kind" = primary ] && echo camera || echo shadow)
-      echo "| $m | $tris | $label | $o | $e | **$rmed** | $ratios | ${bo} s / ${be} s |"
+      echo "| $m | $tris | $label | $o | $op | $e | $rmed | **$pmed** | $pratios ($ratios) | ${bo} s / ${be} s |"
     done
   done
   echo

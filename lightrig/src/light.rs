@@ -753,7 +753,7 @@ impl Light {
         &self,
         p: Vec3,
         occ: &O,
-        mut atten: f32,
+        atten: f32,
     ) -> Option<(f32, Vec3)> {
         let mut filter = Vec3::ONE;
         for b in &self.blockers {
@@ -762,6 +762,20 @@ impl Light {
                 return None;
             }
         }
+        self.middle_stages::<FOG, O>(p, occ, atten, filter)
+    }
+
+    /// The middle stages (cookies, slides, noise, shadows) of
+    /// [`Light::filter_stages`], from attenuation `atten` and filter
+    /// `filter`.
+    #[inline(always)]
+    fn middle_stages<const FOG: bool, O: Occluder + ?Sized>(
+        &self,
+        p: Vec3,
+        occ: &O,
+        mut atten: f32,
+        mut filter: Vec3,
+    ) -> Option<(f32, Vec3)> {
         for stage in &self.kernel.middle {
             match stage {
                 Stage::Cookie(c) => atten *= c.factor(p, &self.frame),

@@ -6,8 +6,8 @@
 
 use glam::{Vec2, Vec3};
 use lightrig::{
-    BlockerDesc, BlockerParams, CutParams, Illumination, Light, LightDesc, LightParams, Placement,
-    PointLanes, Rays, ShapeParams, SideEdges, LANES,
+    BlockerDesc, BlockerParams, BlockerSource, CutParams, Illumination, Light, LightDesc,
+    LightParams, Placement, PointLanes, Rays, ShapeParams, SideEdges, LANES,
 };
 use proptest::prelude::*;
 
@@ -30,9 +30,9 @@ fn desc(params: LightParams, enabled: bool, blockers: Vec<String>) -> LightDesc 
     }
 }
 
-fn card() -> BlockerDesc {
+fn card(name: &str, source: BlockerSource) -> BlockerDesc {
     BlockerDesc {
-        name: "card".into(),
+        name: name.into(),
         params: BlockerParams {
             center: Vec3::new(0.2, 2.0, 0.0),
             normal: Vec3::Y,
@@ -43,6 +43,7 @@ fn card() -> BlockerDesc {
             roundness: 0.5,
             density: 0.7,
             color: Vec3::new(0.2, 0.5, 1.0),
+            source,
             ..BlockerParams::default()
         },
     }
@@ -65,7 +66,7 @@ fn any_light() -> impl Strategy<Value = Light> {
             prop::bool::ANY,
             prop_oneof![Just(0.0f32), 0.5f32..3.0],
             prop_oneof![Just(0.0f32), 0.5f32..3.0],
-            prop::bool::ANY,
+            0u8..3,
         ),
         (
             prop::bool::ANY,
@@ -119,12 +120,19 @@ fn any_light() -> impl Strategy<Value = Light> {
                     ultraviolet: uv,
                     ..LightParams::default()
                 };
-                let blockers = if block {
-                    vec!["card".to_string()]
-                } else {
-                    vec![]
+                let blockers = match block {
+                    0 => vec![],
+                    1 => vec!["card".to_string()],
+                    _ => vec!["card".to_string(), "cheated".to_string()],
                 };
-                Light::compile(&desc(params, enabled, blockers), &[card()]).unwrap()
+                let cards = [
+                    card("card", BlockerSource::Light),
+                    card(
+                        "cheated",
+                        BlockerSource::Direction(Vec3::new(0.3, -1.0, 0.1)),
+                    ),
+                ];
+                Light::compile(&desc(params, enabled, blockers), &cards).unwrap()
             },
         )
 }
@@ -132,7 +140,7 @@ fn any_light() -> impl Strategy<Value = Light> {
 /// Points around the light's cone, its apex, behind it, and not finite.
 fn point() -> impl Strategy<Value = Vec3> {
     prop_oneof![
-        8 => (-3.0f32..3.0, -1.0f32..5.0, -3.0f32..3.0).prop_map(|(x, y, z)| Vec3::new(x, y, z)),
+        8 => (-3.0f32..3.0, -1.0f32..9.0, -3.0f32..3.0).prop_map(|(x, y, z)| Vec3::new(x, y, z)),
         1 => Just(Vec3::new(0.5, 4.0, 0.25)),
         1 => Just(Vec3::new(f32::NAN, 0.0, 0.0)),
         1 => Just(Vec3::new(0.0, f32::INFINITY, 0.0)),
@@ -230,5 +238,53 @@ fn a_dense_grid_through_a_cone() {
     assert!(
         full > 1000 && edge > 1000,
         "{full} full, {edge} in the edge"
+    );
+}
+
+/// A shapeless light (it fills all of space, also behind and above the
+/// apex) with a card and a cheated card, over a grid of points around
+/// both: every point agrees, and the cards really block (some points are
+/// dimmed by each, some are not, and some lie beyond the light, where the
+/// card is behind the source).
+#[test]
+fn blockers_on_a_dense_grid() {
+    let params = LightParams {
+        shape: None,
+        ..LightParams::default()
+    };
+    let cards = [
+        card("card", BlockerSource::Light),
+        card(
+            "cheated",
+            BlockerSource::Direction(Vec3::new(0.3, -1.0, 0.1)),
+        ),
+    ];
+    let names = vec!["card".to_string(), "cheated".to_string()];
+    let l = Light::compile(&desc(params, true, names), &cards).unwrap();
+    let n = 40;
+    let points: Vec<Vec3> = (0..n * n * n)
+        .map(|k| {
+            let (i, j, m) = (k % n, (k / n) % n, k / (n * n));
+            Vec3::new(
+                i as f32 / n as f32 * 4.0 - 2.0,
+                j as f32 / n as f32 * 10.0 - 1.0,
+                m as f32 / n as f32 * 4.0 - 2.0,
+            )
+        })
+        .collect();
+    let mut out = vec![None; points.len()];
+    l.illuminate_many(&points, &lightrig::NoOcclusion, &mut out);
+    let mut dimmed = 0;
+    for (p, o) in points.iter().zip(&out) {
+        let one = l.illuminate(*p);
+        assert_eq!(bits(o), bits(&one), "at {p}");
+        if one.is_some_and(|i| i.color.x < 0.999 * i.color.z) {
+            dimmed += 1;
+        }
+    }
+    let lit = out.iter().flatten().count();
+    assert!(
+        dimmed > 100 && lit > dimmed + 1000,
+        "{dimmed} dimmed of {lit}"
     );
 }

@@ -516,12 +516,40 @@ impl MipImage {
         wrap: Wrap,
         ch: &[usize; K],
     ) -> [f32; K] {
+        self.bilinear_with::<K, true>(level, u, v, wrap, ch)
+    }
+
+    /// [`MipImage::bilinear`], with (`INTERIOR`) or without the direct
+    /// read of four texels all inside the image (the test compares both).
+    #[inline(always)]
+    fn bilinear_with<const K: usize, const INTERIOR: bool>(
+        &self,
+        level: usize,
+        u: f32,
+        v: f32,
+        wrap: Wrap,
+        ch: &[usize; K],
+    ) -> [f32; K] {
         let l = &self.levels[level];
         let (w, h) = (l.width as i64, l.height as i64);
         let x = u * l.width as f32 - 0.5;
         let y = (1.0 - v) * l.height as f32 - 0.5;
         let (x0, y0) = (floor(x), floor(y));
         let (fx, fy) = (x - x0 as f32, y - y0 as f32);
+        let c = self.channels.len();
+        // Lerps in the form a + (b − a)·f, exact when a = b.
+        let lerp2 = |t00: f32, t10: f32, t01: f32, t11: f32| {
+            let top = t00 + (t10 - t00) * fx;
+            let bottom = t01 + (t11 - t01) * fx;
+            top + (bottom - top) * fy
+        };
+        if INTERIOR && x0 >= 0 && y0 >= 0 && x0 + 1 < w && y0 + 1 < h {
+            // All four texels inside the image: every wrap mode reads
+            // exactly these (the general code below gives the same).
+            let i = (y0 as usize * l.width + x0 as usize) * c;
+            let (top, bottom) = (&l.data[i..i + 2 * c], &l.data[i + l.width * c..][..2 * c]);
+            return ch.map(|k| lerp2(top[k], top[c + k], bottom[k], bottom[c + k]));
+        }
         // The two columns and rows to read, in range, and (for black)
         // whether each is inside the image.
         let (xa, xb, ya, yb, inside) = match wrap {
@@ -553,7 +581,6 @@ impl MipImage {
                 ],
             ),
         };
-        let c = self.channels.len();
         let (ra, rb) = (ya as usize * l.width, yb as usize * l.width);
         let at = |row: usize, col: i64, keep: bool| -> [f32; K] {
             let base = (row + col as usize) * c;
@@ -562,12 +589,7 @@ impl MipImage {
         let [ia, ib, ja, jb] = inside;
         let (t00, t10) = (at(ra, xa, ia && ja), at(ra, xb, ib && ja));
         let (t01, t11) = (at(rb, xa, ia && jb), at(rb, xb, ib && jb));
-        // Lerps in the form a + (b − a)·f, exact when a = b.
-        std::array::from_fn(|i| {
-            let top = t00[i] + (t10[i] - t00[i]) * fx;
-            let bottom = t01[i] + (t11[i] - t01[i]) * fx;
-            top + (bottom - top) * fy
-        })
+        std::array::from_fn(|i| lerp2(t00[i], t10[i], t01[i], t11[i]))
     }
 }
 
@@ -727,6 +749,45 @@ mod tests {
         shared::<crate::ImageCache>();
         shared::<crate::TextureError>();
     };
+
+    /// The direct read of four interior texels gives the general code's
+    /// bits, for every wrap mode, at every level, everywhere (edges and
+    /// beyond included), for one and several channels.
+    #[test]
+    fn interior_bilinear_is_the_general_one() {
+        let (w, h) = (7usize, 5usize);
+        let mut state = 1u32;
+        let data: Vec<f32> = (0..w * h * 3)
+            .map(|_| {
+                state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                (state >> 8) as f32 / (1u32 << 24) as f32
+            })
+            .collect();
+        let image = MipImage::from_pixels(w, h, &["R", "G", "B"], data).unwrap();
+        for wrap in [Wrap::Black, Wrap::Clamp, Wrap::Repeat] {
+            for level in 0..image.levels.len() {
+                for i in 0..=120 {
+                    for j in 0..=120 {
+                        let (u, v) = (i as f32 / 60.0 - 0.5, j as f32 / 60.0 - 0.5);
+                        let (u, v) = match wrap {
+                            Wrap::Black => (u, v),
+                            _ => (u.clamp(0.0, 1.0), v.clamp(0.0, 1.0)),
+                        };
+                        let fast = image.bilinear_with::<2, true>(level, u, v, wrap, &[2, 0]);
+                        let slow = image.bilinear_with::<2, false>(level, u, v, wrap, &[2, 0]);
+                        assert_eq!(
+                            fast.map(f32::to_bits),
+                            slow.map(f32::to_bits),
+                            "{wrap:?} {level} {u} {v}"
+                        );
+                        let fast = image.bilinear_with::<1, true>(level, u, v, wrap, &[1]);
+                        let slow = image.bilinear_with::<1, false>(level, u, v, wrap, &[1]);
+                        assert_eq!(fast[0].to_bits(), slow[0].to_bits());
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn box_taps_cover_each_input_with_equal_total_weight() {

@@ -9,10 +9,10 @@
 //! code. On x86-64 a copy compiled for AVX2 is chosen at run time when the
 //! processor has it; the default build stays portable.
 
-use super::{falloff_factor, Illumination, Light, Source};
+use super::{falloff_factor, Blocker, Illumination, Light, Source};
 use crate::resources::Occluder;
 use glam::Vec3;
-use wide::{f32x8, CmpGt, CmpLe};
+use wide::{f32x8, CmpGt, CmpLe, CmpLt, CmpNe};
 
 /// The number of points [`Light::illuminate_lanes`] evaluates together (the
 /// lanes of [`superellipse::Superellipse::clip_lanes`]).
@@ -228,11 +228,25 @@ impl Light {
                 return out;
             }
         }
-        let mut filter = [[1.0f32; LANES]; 3];
-        if !(self.blockers.is_empty() && k.middle.is_empty()) {
+        let mut filter = [f32x8::ONE; 3];
+        for b in &self.blockers {
+            let f = b.factor_lanes(px, py, pz);
+            for (c, f) in filter.iter_mut().zip(f) {
+                *c *= f;
+            }
+            dead |= max_element(filter[0], filter[1], filter[2])
+                .cmp_le(f32x8::ZERO)
+                .move_mask() as u32;
+            if dead == ALL {
+                return out;
+            }
+        }
+        let mut filter = filter.map(f32x8::to_array);
+        if !k.middle.is_empty() {
             let mut a = atten.to_array();
             for i in live(dead) {
-                match self.filter_stages::<false, O>(p.point(i), occ, a[i]) {
+                let f = Vec3::new(filter[0][i], filter[1][i], filter[2][i]);
+                match self.middle_outlined(p.point(i), occ, a[i], f) {
                     Some((ai, f)) => {
                         a[i] = ai;
                         (filter[0][i], filter[1][i], filter[2][i]) = (f.x, f.y, f.z);
@@ -275,12 +289,8 @@ impl Light {
         );
         out.ultraviolet =
             (f32x8::splat(self.ultraviolet) * a * (fr + fg + fb) / f32x8::splat(3.0)).to_array();
-        // `color.max_element() <= 0`, with `f32::max`'s treatment of NaN
-        // (the other operand): no channel above 0, and not all NaN.
-        let zero = f32x8::ZERO;
-        let any_above = r.cmp_gt(zero) | g.cmp_gt(zero) | b.cmp_gt(zero);
-        let all_nan = r.is_nan() & g.is_nan() & b.is_nan();
-        let mut dark = !(any_above | all_nan).move_mask() as u32 & ALL;
+        // `color.max_element() <= 0` (glam's `max_element`, NaN included).
+        let mut dark = max_element(r, g, b).cmp_le(f32x8::ZERO).move_mask() as u32;
         let no_ultraviolet = self.ultraviolet <= 0.0;
         if !no_ultraviolet {
             dark = 0;
@@ -299,7 +309,7 @@ impl Light {
                 ];
                 out.distance = d.to_array();
                 // `Light::direction`'s `None` at the apex (or NaN).
-                d.cmp_gt(zero).move_mask() as u32
+                d.cmp_gt(f32x8::ZERO).move_mask() as u32
             }
             Source::Direction(dir) => {
                 out.to_light = [[-dir.x; LANES], [-dir.y; LANES], [-dir.z; LANES]];
@@ -310,6 +320,71 @@ impl Light {
         out.lit = !dead & !dark & reached & ALL;
         out
     }
+}
+
+impl Light {
+    /// [`Light::middle_stages`] out of line, for the lanes that reach them.
+    #[inline(never)]
+    fn middle_outlined<O: Occluder + ?Sized>(
+        &self,
+        p: Vec3,
+        occ: &O,
+        atten: f32,
+        filter: Vec3,
+    ) -> Option<(f32, Vec3)> {
+        self.middle_stages::<false, O>(p, occ, atten, filter)
+    }
+}
+
+impl Blocker {
+    /// [`Blocker::factor`] at 8 world points `(px[i], py[i], pz[i])`, the
+    /// same arithmetic lane by lane: the RGB factor as three channels.
+    #[inline(always)]
+    fn factor_lanes(&self, px: f32x8, py: f32x8, pz: f32x8) -> [f32x8; 3] {
+        let splat = f32x8::splat;
+        let (dx, dy, dz, t_max) = match self.source {
+            Source::Point(o) => (splat(o.x) - px, splat(o.y) - py, splat(o.z) - pz, 1.0),
+            Source::Direction(d) => (splat(-d.x), splat(-d.y), splat(-d.z), f32::INFINITY),
+        };
+        let n = self.normal;
+        let denom = splat(n.x) * dx + splat(n.y) * dy + splat(n.z) * dz;
+        let (cx, cy, cz) = (
+            splat(self.center.x) - px,
+            splat(self.center.y) - py,
+            splat(self.center.z) - pz,
+        );
+        let t = (splat(n.x) * cx + splat(n.y) * cy + splat(n.z) * cz) / denom;
+        let crosses = denom.cmp_ne(f32x8::ZERO) & t.cmp_gt(f32x8::ZERO) & t.cmp_lt(splat(t_max));
+        // The crossing in the card's frame (`Frame::to_local`'s sums);
+        // lanes that do not cross are sent beyond the card.
+        let (hx, hy, hz) = (px + t * dx, py + t * dy, pz + t * dz);
+        let m = self.card.frame_from_world();
+        let (ax, ay, az, tr) = (
+            m.matrix3.x_axis,
+            m.matrix3.y_axis,
+            m.matrix3.z_axis,
+            m.translation,
+        );
+        let far = splat(f32::INFINITY);
+        let u = splat(ax.x) * hx + splat(ay.x) * hy + splat(az.x) * hz + splat(tr.x);
+        let v = splat(ax.y) * hx + splat(ay.y) * hy + splat(az.y) * hz + splat(tr.y);
+        let (u, v) = (crosses.blend(u, far), crosses.blend(v, far));
+        let clip = f32x8::new(self.shape.clip_lanes(&u.to_array(), &v.to_array()));
+        // `Vec3::ONE` unless it crosses with a clip that is not <= 0.
+        let applies = crosses & !clip.cmp_le(f32x8::ZERO);
+        let dc = splat(self.density) * clip;
+        let c = self.one_minus_color;
+        [c.x, c.y, c.z].map(|c| applies.blend(f32x8::ONE - dc * splat(c), f32x8::ONE))
+    }
+}
+
+/// `Vec3::max_element` of `(r[i], g[i], b[i])` in each lane, with its
+/// exact treatment of NaN: `max(max(r, g), b)` where `max(a, b)` is `a`
+/// when `a > b`, else `b`.
+#[inline(always)]
+fn max_element(r: f32x8, g: f32x8, b: f32x8) -> f32x8 {
+    let m = r.cmp_gt(g).blend(r, g);
+    m.cmp_gt(b).blend(m, b)
 }
 
 /// The lanes whose bit is clear in `dead`, in order.
@@ -323,4 +398,39 @@ fn live(dead: u32) -> impl Iterator<Item = usize> {
             i
         })
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The lanes' `max_element` is glam's, NaN and signed zeros included.
+    #[test]
+    fn max_element_is_glams() {
+        let values = [
+            f32::NAN,
+            -1.0,
+            -0.0,
+            0.0,
+            1.0,
+            2.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ];
+        let mut triples = Vec::new();
+        for &a in &values {
+            for &b in &values {
+                for &c in &values {
+                    triples.push(Vec3::new(a, b, c));
+                }
+            }
+        }
+        for chunk in triples.chunks(LANES) {
+            let lanes = |f: fn(&Vec3) -> f32| f32x8::new(std::array::from_fn(|i| f(&chunk[i])));
+            let m = max_element(lanes(|v| v.x), lanes(|v| v.y), lanes(|v| v.z)).to_array();
+            for (v, m) in chunk.iter().zip(m) {
+                assert_eq!(v.max_element().to_bits(), m.to_bits(), "{v}");
+            }
+        }
+    }
 }

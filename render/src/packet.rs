@@ -22,11 +22,13 @@
 //!   shared edge, coincident faces): the single ray keeps whichever its
 //!   traversal order reaches first, and the packet's order differs;
 //! - an early hit, whose `t` lies (by rounding) before the entry distance of
-//!   its own leaf's box: the single ray may have passed that box by, and
-//!   whether it did depends on its order too.
+//!   its own leaf's box (a hit on a box face: floors, walls), when another
+//!   triangle's `t` lies between the two: the single ray may have found that
+//!   one first and then passed the box by, depending on its order too.
 //!
 //! Otherwise the single ray finds the same triangle: every box on the way
-//! to it starts no later than its `t`. Occlusion: a ray is occluded when
+//! to it starts no later than its `t`, or nothing the single ray could have
+//! found first lies before the box. Occlusion: a ray is occluded when
 //! some kept triangle gives `t < t_max`; the packet searches the same boxes
 //! (entry `< t_max`) as the single ray, so the answer is the same.
 //!
@@ -177,14 +179,35 @@ fn max_f(a: f32, b: f32) -> f32 {
     }
 }
 
-/// The lanes that are `true`, as bits.
+/// The lanes that are `true`, as bits (`N` a multiple of 4).
 #[inline(always)]
 fn bits<const N: usize>(b: &[bool; N]) -> u32 {
-    let mut m = 0u32;
-    for (i, &x) in b.iter().enumerate() {
-        m |= u32::from(x) << i;
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{__m128i, _mm_castsi128_ps, _mm_loadu_si128, _mm_movemask_ps};
+        // All ones or zeros per lane, then the sign bits four at a time
+        // (the compiler keeps the comparisons' masks and drops the bools).
+        let mut wide = [0i32; N];
+        for i in 0..N {
+            wide[i] = -i32::from(b[i]);
+        }
+        let mut m = 0u32;
+        for k in 0..N / 4 {
+            // SAFETY: lanes 4k..4k+4 lie inside `wide`; SSE2 is part of
+            // x86_64.
+            let v = unsafe { _mm_loadu_si128(wide.as_ptr().add(4 * k).cast::<__m128i>()) };
+            m |= (unsafe { _mm_movemask_ps(_mm_castsi128_ps(v)) } as u32) << (4 * k);
+        }
+        m
     }
-    m
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let mut m = 0u32;
+        for (i, &x) in b.iter().enumerate() {
+            m |= u32::from(x) << i;
+        }
+        m
+    }
 }
 
 /// obvhs's `RtTriangle::intersect` in every lane, operation for operation
@@ -258,9 +281,12 @@ struct Best<const N: usize> {
     /// How far a box may start and still be entered: `t` plus
     /// [`MARGIN`] of it.
     limit: [f32; N],
-    /// Lanes to trace again alone: their best `t` was met by a second
-    /// triangle, or lies before the entry of its own leaf's box.
-    redo: u32,
+    /// The entry distance of the best triangle's leaf box.
+    entry: [f32; N],
+    /// The smallest `t` of the other triangles met (up to `limit`).
+    second: [f32; N],
+    /// Lanes whose best `t` was met by a second triangle.
+    tie: u32,
 }
 
 /// The relative margin past a lane's best `t` within which boxes are still
@@ -292,23 +318,37 @@ fn leaf_closest<const N: usize>(
     let mut any = false;
     for (k, tri) in tris[first..first + count].iter().enumerate() {
         let id = (first + k) as u32;
-        let t = tri_test(tri, l, &best.t);
+        // Up to the limit, to see the runners-up too (a triangle's `t`
+        // does not depend on the interval).
+        let t = tri_test(tri, l, &best.limit);
         let mut closer = [false; N];
         let mut equal = [false; N];
-        let mut early = [false; N];
         for i in 0..N {
             let on = (mask >> i) & 1 != 0;
+            let found = best.id[i] != u32::MAX;
             closer[i] = on & (t[i] < best.t[i]);
-            equal[i] = on & (t[i] == best.t[i]) & (best.id[i] != u32::MAX);
-            early[i] = closer[i] & (t[i] < entry[i]);
+            equal[i] = on & (t[i] == best.t[i]) & found;
+            let runner_up = if closer[i] {
+                if found {
+                    best.t[i]
+                } else {
+                    f32::INFINITY
+                }
+            } else if on {
+                t[i]
+            } else {
+                f32::INFINITY
+            };
+            best.second[i] = min_f(best.second[i], runner_up);
             if closer[i] {
                 best.t[i] = t[i];
                 best.id[i] = id;
+                best.entry[i] = entry[i];
             }
         }
         let closer = bits(&closer);
         any |= closer != 0;
-        best.redo = (best.redo & !closer) | bits(&equal) | bits(&early);
+        best.tie = (best.tie & !closer) | bits(&equal);
     }
     if any {
         for i in 0..N {
@@ -317,8 +357,7 @@ fn leaf_closest<const N: usize>(
     }
 }
 
-/// Closest hits of the lanes in `active` (ties and early hits marked in
-/// `best.redo`).
+/// Closest hits of the lanes in `active`.
 #[inline(always)]
 fn closest<const N: usize>(
     bvh: &Bvh2,
@@ -525,7 +564,9 @@ fn closest_packet<const N: usize>(scene: &Scene, rays: &[PacketRay], hits: &mut 
         t: [0.0; N],
         id: [u32::MAX; N],
         limit: [0.0; N],
-        redo: 0,
+        entry: [0.0; N],
+        second: [f32::INFINITY; N],
+        tie: 0,
     };
     for i in 0..N {
         best.t[i] = rays.get(i).map_or(f32::NEG_INFINITY, |r| r.t_max);
@@ -537,8 +578,13 @@ fn closest_packet<const N: usize>(scene: &Scene, rays: &[PacketRay], hits: &mut 
         (1u32 << rays.len()) - 1
     };
     closest(bvh, tris, &l, active, &mut best);
+    // Early hits that the single ray could have passed by: before their
+    // leaf's entry, with another triangle met by then.
+    let early: [bool; N] =
+        std::array::from_fn(|i| (best.t[i] < best.entry[i]) & (best.second[i] <= best.entry[i]));
+    let redo = best.tie | bits(&early);
     for (i, (r, h)) in rays.iter().zip(hits.iter_mut()).enumerate() {
-        *h = if (best.redo >> i) & 1 != 0 {
+        *h = if (redo >> i) & 1 != 0 {
             scene.intersect(r.origin, r.direction, r.t_min, r.t_max)
         } else if best.id[i] == u32::MAX {
             None
@@ -675,5 +721,118 @@ impl Scene {
             return unsafe { all_occluded_avx(self, rays, mask, occluded) };
         }
         all_occluded(self, rays, mask, occluded);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use lightrig::{
+        CameraDesc, Document, Geometry, ObjectDesc, ObjectTransform, Primitive, RenderSettings,
+    };
+
+    /// Both builds (portable and, where the CPU has it, AVX) give the
+    /// single rays' answers; `render/tests/packet.rs` tests the public
+    /// calls (which take the AVX build here) more widely.
+    #[test]
+    fn portable_and_avx_builds_match_single_rays() {
+        let object = |name: &str, geometry: Primitive, x: f32| ObjectDesc {
+            name: name.into(),
+            geometry: Geometry::Primitive(geometry),
+            transform: ObjectTransform {
+                translate: Vec3::new(x, 0.5, 0.0),
+                rotate: Vec3::new(0.3, 0.2, 0.1),
+                ..ObjectTransform::default()
+            },
+            material: None,
+            casts_shadows: true,
+            ignore_lights: vec![],
+        };
+        let doc = Document {
+            render: RenderSettings {
+                width: 8,
+                height: 8,
+                spp: 1,
+                ..RenderSettings::default()
+            },
+            camera: CameraDesc::default(),
+            objects: vec![
+                object("floor", Primitive::Plane { size: 6.0 }, 0.0),
+                object("sphere", Primitive::Sphere { radius: 0.7 }, -1.0),
+                object(
+                    "torus",
+                    Primitive::Torus {
+                        major_radius: 0.6,
+                        minor_radius: 0.2,
+                    },
+                    1.0,
+                ),
+                object("box", Primitive::Box { size: Vec3::ONE }, 1.0),
+            ],
+            ..Document::default()
+        };
+        let scene = Scene::from_document(&doc).expect("scene");
+        let mut rays = Vec::new();
+        let mut seed = 1u32;
+        let mut next = || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (seed >> 8) as f32 / (1u32 << 24) as f32 * 2.0 - 1.0
+        };
+        for k in 0..4000 {
+            // Blocks of coherent rays from one point, then divergent ones.
+            let o = Vec3::new(3.0 * next(), 1.5 + next(), 4.0 + next());
+            let d = if k < 2000 {
+                let base = (Vec3::new(next(), 0.5 * next(), 0.0) - o).normalize();
+                (base + 0.03 * Vec3::new(next(), next(), next())).normalize()
+            } else {
+                Vec3::new(next(), next(), next()).normalize_or(Vec3::Y)
+            };
+            let t_max = if k % 3 == 0 {
+                2.0 + 3.0 * next()
+            } else {
+                f32::INFINITY
+            };
+            rays.push(PacketRay {
+                origin: o,
+                direction: d,
+                t_min: if k % 7 == 0 { 0.5 } else { 0.0 },
+                t_max,
+            });
+        }
+        let single: Vec<_> = rays
+            .iter()
+            .map(|r| scene.intersect(r.origin, r.direction, r.t_min, r.t_max))
+            .collect();
+        let occl: Vec<_> = rays
+            .iter()
+            .map(|r| {
+                scene.occluded_masked(r.origin, r.direction, r.t_max, &[true, false, true, true])
+            })
+            .collect();
+        assert!(single.iter().filter(|h| h.is_some()).count() > 1000);
+        assert!(occl.iter().filter(|&&o| o).count() > 500);
+        let check = |hits: &[Option<Hit>], o: &[bool]| {
+            for i in 0..rays.len() {
+                let key = |h: Option<Hit>| h.map(|h| (h.t.to_bits(), h.triangle));
+                assert_eq!(key(hits[i]), key(single[i]), "ray {i}: {:?}", rays[i]);
+                assert_eq!(o[i], occl[i], "shadow ray {i}: {:?}", rays[i]);
+            }
+        };
+        let mask = [true, false, true, true];
+        let (mut hits, mut o) = (vec![None; rays.len()], vec![false; rays.len()]);
+        all_closest(&scene, &rays[..3999], &mut hits[..3999]);
+        all_closest(&scene, &rays[3999..], &mut hits[3999..]);
+        all_occluded(&scene, &rays, &mask, &mut o);
+        check(&hits, &o);
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            let (mut hits, mut o) = (vec![None; rays.len()], vec![false; rays.len()]);
+            // SAFETY: the CPU has AVX.
+            unsafe {
+                all_closest_avx(&scene, &rays, &mut hits);
+                all_occluded_avx(&scene, &rays, &mask, &mut o);
+            }
+            check(&hits, &o);
+        }
     }
 }

@@ -288,31 +288,60 @@ impl DepthMap {
     }
 
     /// The stored depth slope `G` (frame units per texel) at the texel
-    /// nearest `(u, v)`, clamped into the map (see [`ShadowFilter`]), read
-    /// from the map's slope table (built on the first call).
+    /// nearest `(u, v)`, clamped into the map (see [`ShadowFilter`]).
     #[inline]
     fn slope_near(&self, u: f32, v: f32) -> f32 {
         let (w, h) = (self.width() as usize, self.height() as usize);
         // Clamped to the map first, so truncation rounds (no libm call).
         let x = ((u.clamp(0.0, (w - 1) as f32) + 0.5) as usize).min(w - 1);
         let y = ((v.clamp(0.0, (h - 1) as f32) + 0.5) as usize).min(h - 1);
-        self.slopes.get_or_init(|| self.slope_table())[y * w + x]
+        self.slope_texel(x, y)
     }
 
-    /// `G` at every texel, row-major: [`DepthMap::slope_at`] over the map.
-    #[cold]
-    fn slope_table(&self) -> Vec<f32> {
-        let (w, h) = (i64::from(self.width()), i64::from(self.height()));
-        (0..h)
-            .flat_map(|y| (0..w).map(move |x| (x, y)))
-            .map(|(x, y)| self.slope_at(x, y))
-            .collect()
+    /// `G` at texel `(x, y)` (inside the map): [`DepthMap::slope_at`]'s
+    /// value (tested at every texel), with a neighbour's difference read
+    /// directly, +inf standing for "none" (beyond the edge, or seeing
+    /// nothing).
+    #[inline]
+    fn slope_texel(&self, x: usize, y: usize) -> f32 {
+        let (w, h) = (self.width() as usize, self.height() as usize);
+        let d = self.depths();
+        let i = y * w + x;
+        let z0 = d[i];
+        if !z0.is_finite() {
+            return 0.0;
+        }
+        let diff = |n: f32| {
+            let v = (n - z0).abs();
+            if v.is_finite() {
+                v
+            } else {
+                f32::INFINITY
+            }
+        };
+        // The smaller difference along an axis, 0 when neither exists.
+        let axis = |a: f32, b: f32| {
+            let m = a.min(b);
+            if m.is_finite() {
+                m
+            } else {
+                0.0
+            }
+        };
+        let none = f32::INFINITY;
+        let left = if x > 0 { diff(d[i - 1]) } else { none };
+        let right = if x + 1 < w { diff(d[i + 1]) } else { none };
+        let top = if y > 0 { diff(d[i - w]) } else { none };
+        let bottom = if y + 1 < h { diff(d[i + w]) } else { none };
+        axis(left, right) + axis(top, bottom)
     }
 
     /// The stored depth slope `G` (frame units per texel) at texel `(x,
-    /// y)` (inside the map): `|gx| + |gy|`, each the smaller finite
+    /// y)` (inside the map), the straightforward way (the reference for
+    /// [`DepthMap::slope_texel`]'s test): `|gx| + |gy|`, each the smaller finite
     /// difference to a neighbour along its axis (see [`ShadowFilter`]); 0
     /// where the texel sees nothing.
+    #[cfg(test)]
     fn slope_at(&self, x: i64, y: i64) -> f32 {
         let (w, h) = (i64::from(self.width()), i64::from(self.height()));
         let at = |x: i64, y: i64| -> Option<f32> {
@@ -338,6 +367,41 @@ impl DepthMap {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `slope_texel` is `slope_at` at every texel: maps with holes (texels
+    /// seeing nothing), edges, steps, one row and one column.
+    #[test]
+    fn slope_texel_is_slope_at() {
+        let frame = projector::Frame::look_at(Vec3::ZERO, Vec3::Z, Vec3::Y)
+            .unwrap()
+            .with_window(projector::Projection::Perspective, Vec2::ONE)
+            .unwrap();
+        let mut state = 7u32;
+        let mut next = move || {
+            state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (state >> 8) as f32 / (1u32 << 24) as f32
+        };
+        for (w, h) in [(1, 1), (1, 9), (9, 1), (2, 2), (13, 7), (64, 33)] {
+            let map = DepthMap::from_fn(frame.clone(), w, h, |x, y| {
+                let r = next();
+                if r < 0.15 {
+                    f32::INFINITY
+                } else if r < 0.3 {
+                    5.0 + (x + y) as f32
+                } else {
+                    1.0 + r * 3.0
+                }
+            })
+            .unwrap();
+            for y in 0..h {
+                for x in 0..w {
+                    let fast = map.slope_texel(x as usize, y as usize);
+                    let slow = map.slope_at(i64::from(x), i64::from(y));
+                    assert_eq!(fast.to_bits(), slow.to_bits(), "{w}x{h} at ({x}, {y})");
+                }
+            }
+        }
+    }
 
     #[test]
     fn the_patterns_are_centred_latin_hypercubes() {

@@ -4,7 +4,6 @@
 use crate::error::{Error, ErrorKind};
 use glam::{Vec2, Vec3};
 use projector::{Frame, Projection};
-use std::sync::OnceLock;
 
 /// The largest side of a depth map, in pixels (16384; a map of that size
 /// holds 1 GiB of depths). Larger sizes, and 0, are errors.
@@ -27,26 +26,12 @@ pub const MAX_SIZE: u32 = 16384;
 ///
 /// Invariant: `1 <= width, height <=` [`MAX_SIZE`], `depths.len() == width
 /// · height` (row-major, row 0 first), and no depth is NaN.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct DepthMap {
     frame: Frame,
     width: u32,
     height: u32,
     depths: Vec<f32>,
-    /// The slope-scaled bias's `G` per texel (see
-    /// [`ShadowFilter`](crate::ShadowFilter)), built on the first lookup
-    /// that needs it: a lookup then reads one value instead of five depths.
-    /// Derived from `depths`, so not part of equality.
-    pub(crate) slopes: OnceLock<Vec<f32>>,
-}
-
-impl PartialEq for DepthMap {
-    fn eq(&self, other: &Self) -> bool {
-        self.frame == other.frame
-            && self.width == other.width
-            && self.height == other.height
-            && self.depths == other.depths
-    }
 }
 
 /// Checks a map size and returns its pixel count.
@@ -86,7 +71,6 @@ impl DepthMap {
             width,
             height,
             depths,
-            slopes: OnceLock::new(),
         })
     }
 

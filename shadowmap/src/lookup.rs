@@ -382,7 +382,7 @@ mod tests {
             (state >> 8) as f32 / (1u32 << 24) as f32
         };
         for (w, h) in [(1, 1), (1, 9), (9, 1), (2, 2), (13, 7), (64, 33)] {
-            let map = DepthMap::from_fn(frame.clone(), w, h, |x, y| {
+            let map = DepthMap::from_fn(frame, w, h, |x, y| {
                 let r = next();
                 if r < 0.15 {
                     f32::INFINITY

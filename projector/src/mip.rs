@@ -488,13 +488,13 @@ impl MipImage {
                 let f = lod - l0 as f32;
                 let a = self.bilinear(l0, u, v, wrap, ch);
                 let b = self.bilinear(l0 + 1, u, v, wrap, ch);
-                std::array::from_fn(|i| a[i] + (b[i] - a[i]) * f)
+                each(|i| a[i] + (b[i] - a[i]) * f)
             }
         } else {
             self.bilinear(0, u, v, wrap, ch)
         };
         let black = wrap == Wrap::Black;
-        std::array::from_fn(|i| {
+        each(|i| {
             let s = &self.stats[ch[i]];
             let (lo, hi) = if black {
                 (s.min.min(0.0), s.max.max(0.0))
@@ -548,7 +548,10 @@ impl MipImage {
             // exactly these (the general code below gives the same).
             let i = (y0 as usize * l.width + x0 as usize) * c;
             let (top, bottom) = (&l.data[i..i + 2 * c], &l.data[i + l.width * c..][..2 * c]);
-            return ch.map(|k| lerp2(top[k], top[c + k], bottom[k], bottom[c + k]));
+            return each(|i| {
+                let k = ch[i];
+                lerp2(top[k], top[c + k], bottom[k], bottom[c + k])
+            });
         }
         // The two columns and rows to read, in range, and (for black)
         // whether each is inside the image.
@@ -584,13 +587,24 @@ impl MipImage {
         let (ra, rb) = (ya as usize * l.width, yb as usize * l.width);
         let at = |row: usize, col: i64, keep: bool| -> [f32; K] {
             let base = (row + col as usize) * c;
-            ch.map(|k| if keep { l.data[base + k] } else { 0.0 })
+            each(|i| if keep { l.data[base + ch[i]] } else { 0.0 })
         };
         let [ia, ib, ja, jb] = inside;
         let (t00, t10) = (at(ra, xa, ia && ja), at(ra, xb, ib && ja));
         let (t01, t11) = (at(rb, xa, ia && jb), at(rb, xb, ib && jb));
-        std::array::from_fn(|i| lerp2(t00[i], t10[i], t01[i], t11[i]))
+        each(|i| lerp2(t00[i], t10[i], t01[i], t11[i]))
     }
+}
+
+/// `[f(0), .., f(K - 1)]` by a plain loop, which always inlines (in the
+/// lookups, `std::array::from_fn` and `map` left calls per element).
+#[inline(always)]
+fn each<const K: usize>(mut f: impl FnMut(usize) -> f32) -> [f32; K] {
+    let mut out = [0.0; K];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = f(i);
+    }
+    out
 }
 
 /// `x.floor()` as an integer, for the bounded coordinates of a lookup

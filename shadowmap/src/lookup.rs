@@ -245,8 +245,10 @@ impl DepthMap {
     /// texel centres on every side, so that all 4 texels exist.
     #[inline]
     fn tap_inside(&self, u: f32, v: f32, z: f32) -> f32 {
-        // u, v >= 0: truncation is the floor (and avoids a libm call).
-        let (x, y) = (u as usize, v as usize);
+        // u, v >= 0: truncation is the floor (and avoids a libm call); the
+        // coordinates are below MAX_SIZE, so i32 holds them (a cheaper
+        // conversion than to usize on x86-64).
+        let (x, y) = (u as i32 as usize, v as i32 as usize);
         let (ax, ay) = (u - x as f32, v - y as f32);
         let w = self.width() as usize;
         let i = y * w + x;
@@ -293,8 +295,9 @@ impl DepthMap {
     fn slope_near(&self, u: f32, v: f32) -> f32 {
         let (w, h) = (self.width() as usize, self.height() as usize);
         // Clamped to the map first, so truncation rounds (no libm call).
-        let x = ((u.clamp(0.0, (w - 1) as f32) + 0.5) as usize).min(w - 1);
-        let y = ((v.clamp(0.0, (h - 1) as f32) + 0.5) as usize).min(h - 1);
+        // (Below MAX_SIZE: i32 holds them, a cheaper conversion.)
+        let x = ((u.clamp(0.0, (w - 1) as f32) + 0.5) as i32 as usize).min(w - 1);
+        let y = ((v.clamp(0.0, (h - 1) as f32) + 0.5) as i32 as usize).min(h - 1);
         self.slope_texel(x, y)
     }
 

@@ -1,6 +1,6 @@
 //! The renderer's hot paths on the Fig. 2 scene of primitives (no fog, no
 //! shadows): building the scene and its BVH, closest-hit camera rays alone
-//! (one thread, the BVH's speed), and whole renders at a small size (every
+//! (one thread, the BVH's speed; single rays and 4 x 4 packets), and whole renders at a small size (every
 //! core: sampling, shading under three lights, AOVs), with camera
 //! visibility rasterized (the default) and traced.
 //!
@@ -42,6 +42,27 @@ fn primary_rays(c: &mut Criterion) {
                 );
             }
             black_box(hits)
+        })
+    });
+    // The same rays in 4 x 4 pixel blocks, one packet per block.
+    let packets: Vec<render::PacketRay> = (0..h / 4)
+        .flat_map(|by| (0..w / 4).map(move |bx| (bx, by)))
+        .flat_map(|(bx, by)| (0..16).map(move |k| (4 * bx + k % 4, 4 * by + k / 4)))
+        .map(|(x, y)| {
+            let r = camera.ray(x as f32 + 0.5, y as f32 + 0.5);
+            render::PacketRay {
+                origin: r.origin,
+                direction: r.direction,
+                t_min: 0.0,
+                t_max: f32::INFINITY,
+            }
+        })
+        .collect();
+    let mut out = vec![None; packets.len()];
+    group.bench_function("Scene::intersect_packet 320x240, 4x4 blocks", |b| {
+        b.iter(|| {
+            scene.intersect_packet(black_box(&packets), &mut out);
+            black_box(out.iter().filter(|h| h.is_some()).count())
         })
     });
     group.finish();

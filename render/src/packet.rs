@@ -67,8 +67,9 @@ pub struct PacketRay {
     pub t_max: f32,
 }
 
-/// Deepest tree the packet stack covers; deeper trees (not built by
-/// obvhs's presets on any mesh seen) fall back to single rays.
+/// Deepest tree the packet stack covers; a deeper tree (not built by
+/// obvhs's presets on any mesh seen) is traced by single rays, as is a
+/// packet that would overflow the stack after all.
 const STACK: usize = 256;
 
 /// The rays of a packet, one lane each (structure of arrays).
@@ -357,7 +358,8 @@ fn leaf_closest<const N: usize>(
     }
 }
 
-/// Closest hits of the lanes in `active`.
+/// Closest hits of the lanes in `active`; false if the tree was deeper
+/// than the stack (then nothing is known).
 #[inline(always)]
 fn closest<const N: usize>(
     bvh: &Bvh2,
@@ -365,19 +367,19 @@ fn closest<const N: usize>(
     l: &Lanes<N>,
     active: u32,
     best: &mut Best<N>,
-) {
+) -> bool {
     let nodes = &bvh.nodes;
     let Some(root) = nodes.first() else {
-        return;
+        return true;
     };
     let (t_root, m) = boxes::<N, true>(root, l, &best.limit);
     let m = m & active;
     if m == 0 {
-        return;
+        return true;
     }
     if root.prim_count > 0 {
         leaf_closest(root, &t_root, tris, l, m, best);
-        return;
+        return true;
     }
     let mut stack = [MaybeUninit::<(u32, u32)>::uninit(); STACK];
     let mut sp = 0usize;
@@ -424,6 +426,9 @@ fn closest<const N: usize>(
         }
         current = match (go1 != 0, go2 != 0) {
             (true, true) => {
+                if sp == STACK {
+                    return false;
+                }
                 stack[sp].write((n2.first_index, go2));
                 sp += 1;
                 (n1.first_index, go1)
@@ -432,7 +437,7 @@ fn closest<const N: usize>(
             (false, true) => (n2.first_index, go2),
             (false, false) => {
                 if sp == 0 {
-                    return;
+                    return true;
                 }
                 sp -= 1;
                 // SAFETY: written before `sp` was raised past it.
@@ -443,7 +448,7 @@ fn closest<const N: usize>(
 }
 
 /// Occlusion of the lanes in `active` against the triangles `keep` accepts:
-/// the occluded lanes.
+/// the occluded lanes, or `None` if the tree was deeper than the stack.
 #[inline(always)]
 fn occluded<const N: usize>(
     bvh: &Bvh2,
@@ -452,14 +457,14 @@ fn occluded<const N: usize>(
     l: &Lanes<N>,
     t_max: &[f32; N],
     active: u32,
-) -> u32 {
+) -> Option<u32> {
     let nodes = &bvh.nodes;
     let Some(root) = nodes.first() else {
-        return 0;
+        return Some(0);
     };
     let mut alive = boxes::<N, false>(root, l, t_max).1 & active;
     if alive == 0 {
-        return 0;
+        return Some(0);
     }
     let mut occl = 0u32;
     // Tests a leaf; false when every lane is done.
@@ -488,7 +493,7 @@ fn occluded<const N: usize>(
     };
     if root.prim_count > 0 {
         leaf(root, alive, &mut alive);
-        return occl;
+        return Some(occl);
     }
     let mut stack = [MaybeUninit::<(u32, u32)>::uninit(); STACK];
     let mut sp = 0usize;
@@ -511,7 +516,7 @@ fn occluded<const N: usize>(
         if m1 != 0 {
             if n1.prim_count > 0 {
                 if !leaf(n1, m1, &mut alive) {
-                    return occl;
+                    return Some(occl);
                 }
                 m2 &= alive;
             } else {
@@ -522,7 +527,7 @@ fn occluded<const N: usize>(
         if m2 != 0 {
             if n2.prim_count > 0 {
                 if !leaf(n2, m2, &mut alive) {
-                    return occl;
+                    return Some(occl);
                 }
                 go1 &= alive;
             } else {
@@ -531,6 +536,9 @@ fn occluded<const N: usize>(
         }
         current = match (go1 != 0, go2 != 0) {
             (true, true) => {
+                if sp == STACK {
+                    return None;
+                }
                 stack[sp].write((n2.first_index, go2));
                 sp += 1;
                 (n1.first_index, go1)
@@ -539,7 +547,7 @@ fn occluded<const N: usize>(
             (false, true) => (n2.first_index, go2),
             (false, false) => loop {
                 if sp == 0 {
-                    return occl;
+                    return Some(occl);
                 }
                 sp -= 1;
                 // SAFETY: written before `sp` was raised past it.
@@ -577,7 +585,9 @@ fn closest_packet<const N: usize>(scene: &Scene, rays: &[PacketRay], hits: &mut 
     } else {
         (1u32 << rays.len()) - 1
     };
-    closest(bvh, tris, &l, active, &mut best);
+    if !closest(bvh, tris, &l, active, &mut best) {
+        best.tie = active;
+    }
     // Early hits that the single ray could have passed by: before their
     // leaf's entry, with another triangle met by then.
     let early: [bool; N] =
@@ -616,9 +626,17 @@ fn occluded_packet<const N: usize>(
     }
     let active = (1u32 << rays.len()) - 1;
     let keep = |id: usize| mask.get(objects[id] as usize).copied().unwrap_or(false);
-    let occl = occluded(bvh, tris, keep, &l, &t_max, active);
-    for (i, o) in out.iter_mut().enumerate() {
-        *o = (occl >> i) & 1 != 0;
+    match occluded(bvh, tris, keep, &l, &t_max, active) {
+        Some(occl) => {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = (occl >> i) & 1 != 0;
+            }
+        }
+        None => {
+            for (r, o) in rays.iter().zip(out) {
+                *o = scene.occluded_masked(r.origin, r.direction, r.t_max, mask);
+            }
+        }
     }
 }
 

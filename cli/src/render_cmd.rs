@@ -105,10 +105,42 @@ pub struct RenderArgs {
     #[arg(long, value_enum, value_name = "MODE")]
     pub visibility: Option<VisibilityArg>,
 
+    /// How the EXR's scanlines are compressed, all lossless: `zip` gives
+    /// the smallest files; `rle` writes about 3 times faster at twice the
+    /// size, `none` faster still at 4 times (1920x1080, 3 lights: 31, 60
+    /// and 120 MB). Writing a ZIP EXR can take longer than the render
+    /// itself; the summary line shows both.
+    #[arg(long, value_enum, value_name = "CODEC", default_value = "zip")]
+    pub exr_compression: CompressionArg,
+
     /// No progress bar and no summary line. (The progress bar is also off
     /// when stderr is not a terminal.)
     #[arg(short, long)]
     pub quiet: bool,
+}
+
+/// `--exr-compression` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum CompressionArg {
+    /// ZIP: the smallest files, the slowest to write.
+    Zip,
+    /// Run-length: about 3x faster to write than ZIP, about twice the size.
+    Rle,
+    /// PIZ: as slow as ZIP, a little larger on rendered images.
+    Piz,
+    /// None: the fastest to write, 4x ZIP's size.
+    None,
+}
+
+impl From<CompressionArg> for render::ExrCompression {
+    fn from(c: CompressionArg) -> Self {
+        match c {
+            CompressionArg::Zip => render::ExrCompression::Zip,
+            CompressionArg::Rle => render::ExrCompression::Rle,
+            CompressionArg::Piz => render::ExrCompression::Piz,
+            CompressionArg::None => render::ExrCompression::None,
+        }
+    }
 }
 
 /// `--visibility` values.
@@ -243,7 +275,8 @@ fn render_frame(
     };
     let frame = render::render(&scene, &options).map_err(|e| miette!("{e}"))?;
     let writing = Instant::now();
-    render::write_exr(&frame, &output).map_err(|e| miette!("{e}"))?;
+    render::write_exr_with(&frame, &output, args.exr_compression.into())
+        .map_err(|e| miette!("{e}"))?;
     if let Some(png) = &args.png {
         render::write_png(&frame, &frame_path(png, frame_number)).map_err(|e| miette!("{e}"))?;
     }
@@ -310,6 +343,7 @@ mod tests {
             threads: 1,
             crop: None,
             visibility: None,
+            exr_compression: CompressionArg::Zip,
             quiet: true,
             frame: None,
             frames: None,

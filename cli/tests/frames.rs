@@ -500,3 +500,39 @@ fn help_explains_frames_with_examples() {
         assert!(help.contains(s), "help lacks {s}:\n{help}");
     }
 }
+
+/// `--exr-compression` writes the same pixels with every codec, explains
+/// itself in --help, and a wrong codec is an error naming the choices.
+#[test]
+fn exr_compression_changes_the_file_not_the_pixels() {
+    let dir = tempfile::tempdir().unwrap();
+    let rig = write(
+        dir.path(),
+        "still.rig",
+        &KEYED.replace("frames = \"1-3\"\n", ""),
+    );
+    let mut sizes = Vec::new();
+    let mut pixels = Vec::new();
+    for codec in ["zip", "rle", "piz", "none"] {
+        let out = dir.path().join(format!("{codec}.exr"));
+        render_ok(&[&rig, "-o", &s(&out), "--exr-compression", codec, "-q"]);
+        sizes.push(std::fs::metadata(&out).unwrap().len());
+        pixels.push((channel(&out, "R").2, channel(&out, "key.G").2));
+    }
+    assert!(pixels.iter().all(|p| *p == pixels[0]));
+    assert!(sizes[0] < sizes[3] && sizes[1] < sizes[3], "{sizes:?}");
+    let err = render_err(&[
+        &rig,
+        "-o",
+        &s(&dir.path().join("x.exr")),
+        "--exr-compression",
+        "lzw",
+    ]);
+    assert!(err.contains("lzw") && err.contains("rle"), "{err}");
+    let help = Command::new(env!("CARGO_BIN_EXE_lightrig"))
+        .args(["render", "--help"])
+        .output()
+        .unwrap();
+    let help = String::from_utf8_lossy(&help.stdout);
+    assert!(help.contains("--exr-compression <CODEC>"), "{help}");
+}

@@ -96,7 +96,7 @@ pub mod visible;
 
 pub use camera::Camera;
 pub use error::{RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
-pub use output::{write_exr, write_png};
+pub use output::{write_exr, write_exr_with, write_png, ExrCompression};
 pub use packet::{PacketRay, PACKET_SIZE};
 pub use render::{
     render, Frame, LightLayer, RenderOptions, RenderStats, Window, MAX_THREADS, TILE,

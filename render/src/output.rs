@@ -4,10 +4,10 @@
 //! interrupted write never destroys an earlier image.
 //!
 //! # EXR layout (`../shared/DECISIONS.md`)
-//! One part, ZIP-compressed single scanlines (measured at 1920 x 1080 with
-//! three lights: the same 31 MB as 16-line ZIP blocks in 40 % of the time;
-//! PIZ was as slow as 16-line ZIP and larger, RLE twice the size),
-//! channels:
+//! One part, by default ZIP-compressed single scanlines (measured at 1920 x
+//! 1080 with three lights: the same 31 MB as 16-line ZIP blocks in 40 % of
+//! the time; PIZ was as slow as 16-line ZIP and larger, RLE twice the size
+//! and about 3 times faster to write: see [`ExrCompression`]), channels:
 //! - `R G B A`: the beauty, 32-bit float (so every viewer shows it);
 //! - `<light>.R <light>.G <light>.B` per light, 16-bit half float;
 //! - `Z` (32-bit), `N.X N.Y N.Z` (32-bit), `id` (32-bit float, −1 on a
@@ -26,8 +26,39 @@ use exr::prelude::*;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-/// Writes the frame's AOVs as one EXR (layout in the module doc).
+/// How [`write_exr_with`] compresses the EXR's scanlines. Every choice is
+/// lossless and opens in Nuke, Blender and OpenEXR's own tools; they trade
+/// file size for writing time (measured at 1920 x 1080 with three lights,
+/// 22 channels, on 2 cores: `docs/performance.md`, "Writing the EXR").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ExrCompression {
+    /// ZIP (deflate), one scanline per block: the smallest files (31 MB
+    /// there) and the slowest to write. The default.
+    #[default]
+    Zip,
+    /// Run-length encoding: about 3 times faster to write than ZIP, about
+    /// twice the size (60 MB).
+    Rle,
+    /// PIZ (wavelet and Huffman): as slow as ZIP to write, a little larger
+    /// (40 MB) on rendered images.
+    Piz,
+    /// No compression: the fastest to write, 4 times ZIP's size (120 MB).
+    None,
+}
+
+/// Writes the frame's AOVs as one ZIP-compressed EXR (layout in the module
+/// doc): [`write_exr_with`] and [`ExrCompression::Zip`].
 pub fn write_exr(frame: &Frame, path: &Path) -> std::result::Result<(), RenderError> {
+    write_exr_with(frame, path, ExrCompression::Zip)
+}
+
+/// Writes the frame's AOVs as one EXR (layout in the module doc), its
+/// scanlines compressed by `compression`.
+pub fn write_exr_with(
+    frame: &Frame,
+    path: &Path,
+    compression: ExrCompression,
+) -> std::result::Result<(), RenderError> {
     let w = &frame.window;
     let n = w.pixels();
     let mut channels: Vec<AnyChannel<FlatSamples>> = Vec::new();
@@ -73,7 +104,12 @@ pub fn write_exr(frame: &Frame, path: &Path) -> std::result::Result<(), RenderEr
         (w.width() as usize, w.height() as usize),
         attributes,
         Encoding {
-            compression: Compression::ZIP1,
+            compression: match compression {
+                ExrCompression::Zip => Compression::ZIP1,
+                ExrCompression::Rle => Compression::RLE,
+                ExrCompression::Piz => Compression::PIZ,
+                ExrCompression::None => Compression::Uncompressed,
+            },
             blocks: Blocks::ScanLines,
             line_order: LineOrder::Increasing,
         },

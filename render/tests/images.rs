@@ -673,6 +673,53 @@ mod output {
         }
     }
 
+    /// Every compression is lossless: the same channels and the same bits
+    /// as ZIP, and the files differ in size in the documented order.
+    #[test]
+    fn every_exr_compression_reads_back_the_same() {
+        let dir = tempfile::tempdir().unwrap();
+        let scene = Scene::from_document(&fig02(40, 30, 2)).unwrap();
+        let frame = render(&scene, &opts(0)).unwrap();
+        let read_back = |c: render::ExrCompression| {
+            let path = dir.path().join(format!("{c:?}.exr"));
+            render::write_exr_with(&frame, &path, c).unwrap();
+            let image = read()
+                .no_deep_data()
+                .largest_resolution_level()
+                .all_channels()
+                .first_valid_layer()
+                .all_attributes()
+                .from_file(&path)
+                .unwrap();
+            let channels: Vec<(String, Vec<u32>)> = image
+                .layer_data
+                .channel_data
+                .list
+                .iter()
+                .map(|ch| {
+                    let bits = match &ch.sample_data {
+                        FlatSamples::F32(v) => v.iter().map(|x| x.to_bits()).collect(),
+                        FlatSamples::F16(v) => v.iter().map(|x| u32::from(x.to_bits())).collect(),
+                        FlatSamples::U32(v) => v.clone(),
+                    };
+                    (ch.name.to_string(), bits)
+                })
+                .collect();
+            let size = std::fs::metadata(&path).unwrap().len();
+            (channels, size)
+        };
+        let (zip, zip_size) = read_back(render::ExrCompression::Zip);
+        assert_eq!(zip.len(), 19);
+        let (none, none_size) = read_back(render::ExrCompression::None);
+        for c in [render::ExrCompression::Rle, render::ExrCompression::Piz] {
+            let (channels, size) = read_back(c);
+            assert_eq!(channels, zip, "{c:?}");
+            assert!(size < none_size, "{c:?}: {size} vs {none_size}");
+        }
+        assert_eq!(none, zip);
+        assert!(zip_size < none_size);
+    }
+
     #[test]
     fn png_holds_the_crop_alone() {
         let dir = tempfile::tempdir().unwrap();

@@ -17,7 +17,11 @@
 //! *compiled* once ([`Light::compile`], [`Light::compile_with`]) into the
 //! list of stages it actually uses, in Fig. 24's order, so a feature that is
 //! off costs nothing, and evaluation ([`Light::illuminate`]) stops as soon
-//! as the attenuation reaches zero. [`Light::probe`] computes every factor
+//! as the attenuation reaches zero. A renderer that has many points at once
+//! can hand them over 8 at a time ([`Light::illuminate_lanes`], with
+//! [`PointLanes`] in and [`IlluminationLanes`] out): the same values bit for
+//! bit, with the transform, the shape's quick tests, the blockers, the color
+//! and the direction in SIMD lanes. [`Light::probe`] computes every factor
 //! separately: a light meter for the artist (`lightrig probe`).
 //!
 //! The crate is built from the workspace's math crates: the soft

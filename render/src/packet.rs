@@ -5,7 +5,10 @@
 //! once (the lanes of an `[f32; N]` that the compiler turns into SSE2, or
 //! AVX in the copy chosen at run time, as [`Scene::intersect`] does), the
 //! packet descends while any of its active rays hits, and each leaf's
-//! triangles are tested against the active rays in the same lanes.
+//! triangles are tested against the active rays in the same lanes. Where
+//! only a few rays of a packet are left in a subtree (deep in a fine mesh,
+//! where neighbouring rays part), each finishes it alone by the same rules,
+//! which costs fewer instructions than mostly idle lanes.
 //!
 //! **Same hits as single rays.** The triangle test is obvhs's
 //! `RtTriangle::intersect` written out lane by lane with the same operations
@@ -358,6 +361,140 @@ fn leaf_closest<const N: usize>(
     }
 }
 
+/// How many active lanes a packet keeps at least; below, each lane
+/// finishes the subtree on its own ([`lane_closest`]), which costs fewer
+/// instructions than a packet of mostly idle lanes.
+const MIN_LANES: u32 = 4;
+
+/// Lane `k` of `l` as an obvhs ray (its `tmax` set per use).
+#[inline(always)]
+fn lane_ray<const N: usize>(l: &Lanes<N>, k: usize) -> Ray {
+    Ray {
+        origin: glam::Vec3A::new(l.ox[k], l.oy[k], l.oz[k]),
+        direction: glam::Vec3A::new(l.dx[k], l.dy[k], l.dz[k]),
+        inv_direction: glam::Vec3A::new(l.ix[k], l.iy[k], l.iz[k]),
+        tmin: l.t_min[k],
+        tmax: f32::INFINITY,
+    }
+}
+
+/// [`boxes`] for one ray (inclusive): the entry distance and whether it is
+/// entered, by the same arithmetic.
+#[inline(always)]
+fn box_one(node: &Bvh2Node, r: &Ray, limit: f32) -> (f32, bool) {
+    let (lo, hi) = (node.aabb.min, node.aabb.max);
+    let (o, inv) = (r.origin, r.inv_direction);
+    let x1 = (lo.x - o.x) * inv.x;
+    let x2 = (hi.x - o.x) * inv.x;
+    let y1 = (lo.y - o.y) * inv.y;
+    let y2 = (hi.y - o.y) * inv.y;
+    let z1 = (lo.z - o.z) * inv.z;
+    let z2 = (hi.z - o.z) * inv.z;
+    let n = max_f(max_f(min_f(x1, x2), min_f(y1, y2)), min_f(z1, z2));
+    let f = min_f(min_f(max_f(x1, x2), max_f(y1, y2)), max_f(z1, z2));
+    (n, (f >= n) & (f >= 0.0) & (n <= limit))
+}
+
+/// [`leaf_closest`] for lane `k` alone, by obvhs's own triangle test.
+#[inline(always)]
+fn leaf_one<const N: usize>(
+    node: &Bvh2Node,
+    entry: f32,
+    tris: &[RtTriangle],
+    ray: &mut Ray,
+    k: usize,
+    best: &mut Best<N>,
+) {
+    let first = node.first_index as usize;
+    let count = node.prim_count as usize;
+    for (j, tri) in tris[first..first + count].iter().enumerate() {
+        ray.tmax = best.limit[k];
+        let t = tri.intersect(ray);
+        let found = best.id[k] != u32::MAX;
+        if t < best.t[k] {
+            if found {
+                best.second[k] = min_f(best.second[k], best.t[k]);
+            }
+            best.t[k] = t;
+            best.id[k] = (first + j) as u32;
+            best.entry[k] = entry;
+            best.limit[k] = limit_of(t);
+            best.tie &= !(1 << k);
+        } else {
+            best.second[k] = min_f(best.second[k], t);
+            if (t == best.t[k]) & found {
+                best.tie |= 1 << k;
+            }
+        }
+    }
+}
+
+/// Lane `k` alone through the subtree whose children are
+/// `nodes[index..index + 2]`, with the packet's rules (boxes entered up to
+/// the limit, the same bookkeeping); false if the stack overflowed.
+#[inline(always)]
+fn lane_closest<const N: usize>(
+    nodes: &[Bvh2Node],
+    tris: &[RtTriangle],
+    l: &Lanes<N>,
+    k: usize,
+    index: u32,
+    best: &mut Best<N>,
+) -> bool {
+    let mut ray = lane_ray(l, k);
+    let mut stack = [MaybeUninit::<u32>::uninit(); STACK];
+    let mut sp = 0usize;
+    let mut current = index as usize;
+    loop {
+        let a = &nodes[current];
+        let b = &nodes[current + 1];
+        let (ea, ha) = box_one(a, &ray, best.limit[k]);
+        let (eb, hb) = box_one(b, &ray, best.limit[k]);
+        let (n1, e1, h1, n2, e2, mut h2) = if ha & hb & (ea > eb) {
+            (b, eb, hb, a, ea, ha)
+        } else {
+            (a, ea, ha, b, eb, hb)
+        };
+        let mut go1 = false;
+        if h1 {
+            if n1.prim_count > 0 {
+                leaf_one(n1, e1, tris, &mut ray, k, best);
+                h2 &= e2 <= best.limit[k];
+            } else {
+                go1 = true;
+            }
+        }
+        let mut go2 = false;
+        if h2 {
+            if n2.prim_count > 0 {
+                leaf_one(n2, e2, tris, &mut ray, k, best);
+            } else {
+                go2 = true;
+            }
+        }
+        current = match (go1, go2) {
+            (true, true) => {
+                if sp == STACK {
+                    return false;
+                }
+                stack[sp].write(n2.first_index);
+                sp += 1;
+                n1.first_index as usize
+            }
+            (true, false) => n1.first_index as usize,
+            (false, true) => n2.first_index as usize,
+            (false, false) => {
+                if sp == 0 {
+                    return true;
+                }
+                sp -= 1;
+                // SAFETY: written before `sp` was raised past it.
+                unsafe { stack[sp].assume_init() as usize }
+            }
+        };
+    }
+}
+
 /// Closest hits of the lanes in `active`; false if the tree was deeper
 /// than the stack (then nothing is known).
 #[inline(always)]
@@ -386,6 +523,23 @@ fn closest<const N: usize>(
     let mut current = (root.first_index, m);
     loop {
         let (index, mask) = current;
+        if mask.count_ones() < MIN_LANES {
+            let mut rest = mask;
+            while rest != 0 {
+                let k = rest.trailing_zeros() as usize;
+                rest &= rest - 1;
+                if !lane_closest(nodes, tris, l, k, index, best) {
+                    return false;
+                }
+            }
+            if sp == 0 {
+                return true;
+            }
+            sp -= 1;
+            // SAFETY: written before `sp` was raised past it.
+            current = unsafe { stack[sp].assume_init() };
+            continue;
+        }
         let a = &nodes[index as usize];
         let b = &nodes[index as usize + 1];
         let (ta, ma) = boxes::<N, true>(a, l, &best.limit);
@@ -447,6 +601,87 @@ fn closest<const N: usize>(
     }
 }
 
+/// Lane `k` alone through the subtree whose children are
+/// `nodes[index..index + 2]`, as obvhs's `ray_traverse_miss` searches it
+/// (boxes entered when they start before `t_max`): whether a kept triangle
+/// lies before `t_max`, `None` if the stack overflowed.
+#[inline(always)]
+fn lane_occluded<const N: usize>(
+    nodes: &[Bvh2Node],
+    tris: &[RtTriangle],
+    keep: &impl Fn(usize) -> bool,
+    l: &Lanes<N>,
+    k: usize,
+    index: u32,
+    t_max: f32,
+) -> Option<bool> {
+    let mut ray = lane_ray(l, k);
+    ray.tmax = t_max;
+    let leaf = |node: &Bvh2Node| {
+        let first = node.first_index as usize;
+        (first..first + node.prim_count as usize)
+            .any(|id| keep(id) && tris[id].intersect(&ray) < t_max)
+    };
+    let entered = |node: &Bvh2Node| {
+        let (n, hit) = box_one(node, &ray, t_max);
+        (n, hit & (n < t_max))
+    };
+    let mut stack = [MaybeUninit::<u32>::uninit(); STACK];
+    let mut sp = 0usize;
+    let mut current = index as usize;
+    loop {
+        let a = &nodes[current];
+        let b = &nodes[current + 1];
+        let (ea, ha) = entered(a);
+        let (eb, hb) = entered(b);
+        let (n1, h1, n2, h2) = if ha & hb & (ea > eb) {
+            (b, hb, a, ha)
+        } else {
+            (a, ha, b, hb)
+        };
+        let mut go1 = false;
+        if h1 {
+            if n1.prim_count > 0 {
+                if leaf(n1) {
+                    return Some(true);
+                }
+            } else {
+                go1 = true;
+            }
+        }
+        let mut go2 = false;
+        if h2 {
+            if n2.prim_count > 0 {
+                if leaf(n2) {
+                    return Some(true);
+                }
+            } else {
+                go2 = true;
+            }
+        }
+        current = match (go1, go2) {
+            (true, true) => {
+                if sp == STACK {
+                    return None;
+                }
+                stack[sp].write(n2.first_index);
+                sp += 1;
+                n1.first_index as usize
+            }
+            (true, false) => n1.first_index as usize,
+            (false, true) => n2.first_index as usize,
+            (false, false) => {
+                if sp == 0 {
+                    return Some(false);
+                }
+                sp -= 1;
+                // SAFETY: written before `sp` was raised past it.
+                unsafe { stack[sp].assume_init() as usize }
+            }
+        };
+    }
+}
+
 /// Occlusion of the lanes in `active` against the triangles `keep` accepts:
 /// the occluded lanes, or `None` if the tree was deeper than the stack.
 #[inline(always)]
@@ -468,7 +703,7 @@ fn occluded<const N: usize>(
     }
     let mut occl = 0u32;
     // Tests a leaf; false when every lane is done.
-    let mut leaf = |node: &Bvh2Node, mask: u32, alive: &mut u32| -> bool {
+    let leaf = |node: &Bvh2Node, mask: u32, alive: &mut u32, occl: &mut u32| -> bool {
         let first = node.first_index as usize;
         let count = node.prim_count as usize;
         let mut mask = mask & *alive;
@@ -485,14 +720,14 @@ fn occluded<const N: usize>(
                 hit[i] = t[i] < t_max[i];
             }
             let hit = bits(&hit) & mask;
-            occl |= hit;
+            *occl |= hit;
             mask &= !hit;
             *alive &= !hit;
         }
         *alive != 0
     };
     if root.prim_count > 0 {
-        leaf(root, alive, &mut alive);
+        leaf(root, alive, &mut alive, &mut occl);
         return Some(occl);
     }
     let mut stack = [MaybeUninit::<(u32, u32)>::uninit(); STACK];
@@ -501,6 +736,33 @@ fn occluded<const N: usize>(
     loop {
         let (index, mask) = current;
         let mask = mask & alive;
+        if mask.count_ones() < MIN_LANES {
+            let mut rest = mask;
+            while rest != 0 {
+                let k = rest.trailing_zeros() as usize;
+                rest &= rest - 1;
+                match lane_occluded(nodes, tris, &keep, l, k, index, t_max[k]) {
+                    Some(true) => {
+                        occl |= 1 << k;
+                        alive &= !(1 << k);
+                    }
+                    Some(false) => {}
+                    None => return None,
+                }
+            }
+            current = loop {
+                if sp == 0 || alive == 0 {
+                    return Some(occl);
+                }
+                sp -= 1;
+                // SAFETY: written before `sp` was raised past it.
+                let next = unsafe { stack[sp].assume_init() };
+                if next.1 & alive != 0 {
+                    break next;
+                }
+            };
+            continue;
+        }
         let a = &nodes[index as usize];
         let b = &nodes[index as usize + 1];
         let (ta, ma) = boxes::<N, false>(a, l, t_max);
@@ -515,7 +777,7 @@ fn occluded<const N: usize>(
         let mut go1 = 0;
         if m1 != 0 {
             if n1.prim_count > 0 {
-                if !leaf(n1, m1, &mut alive) {
+                if !leaf(n1, m1, &mut alive, &mut occl) {
                     return Some(occl);
                 }
                 m2 &= alive;
@@ -526,7 +788,7 @@ fn occluded<const N: usize>(
         let mut go2 = 0;
         if m2 != 0 {
             if n2.prim_count > 0 {
-                if !leaf(n2, m2, &mut alive) {
+                if !leaf(n2, m2, &mut alive, &mut occl) {
                     return Some(occl);
                 }
                 go1 &= alive;

@@ -35,10 +35,10 @@
 //! projected coordinates stay small enough for f32 edge functions.
 
 use crate::camera::Camera;
-use crate::raster::{ceil, clip, floor, par_collect, Chunked};
+use crate::raster::{ceil2_floor2, clip, clip_test, par_bin, transpose, BinSink, Binned};
 use crate::render::{Window, TILE};
 use crate::scene::Scene;
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec3A};
 
 /// The scene's choice (`[render] visibility`) between this module's path
 /// and tracing every camera ray.
@@ -60,18 +60,12 @@ struct ScreenTri {
     k: [f32; 3],
     /// The scene triangle (BVH order).
     triangle: u32,
-    /// The tiles its samples' footprint reaches: inclusive first and last
-    /// column and row of the window's tile grid.
-    tiles: [u16; 4],
 }
 
 /// Every triangle binned to the tiles of one render window.
 pub(crate) struct Primary {
-    tris: Chunked<ScreenTri>,
-    /// Tile `i`'s triangles are `items[offsets[i]..offsets[i + 1]]`
-    /// (packed ids into `tris`).
-    offsets: Vec<u32>,
-    items: Vec<u64>,
+    /// Bin `i` holds the triangles of tile `i`, in scene order.
+    tris: Binned<ScreenTri>,
     /// The value of an empty key slot (nothing nearer can be farther).
     empty: f32,
     /// The pixel filter's half-width, pixels.
@@ -114,126 +108,82 @@ impl Primary {
         // of an image position: sx = ax·px + bx, sy = ay·py + by.
         let (ax, bx, ay, by) = (2.0 * hw / w, -hw, -2.0 * hh / h, hh);
         let (inv_ax, inv_ay) = (1.0 / ax, 1.0 / ay);
-        let to_pixel = |q: Vec3| -> Vec2 {
-            let (sx, sy) = if ortho {
-                (q.x, q.y)
-            } else {
-                (q.x / q.z, q.y / q.z)
+        let tiles_x = window.width().div_ceil(TILE) as usize;
+        let tiles_y = window.height().div_ceil(TILE) as usize;
+        // Each piece, its vertices in lanes (x, y, z of the three, the same
+        // arithmetic as one at a time), into every tile its samples'
+        // footprint can reach.
+        let keep =
+            |[xs, ys, zs]: [Vec3A; 3], k: [f32; 3], i: usize, out: &mut BinSink<'_, ScreenTri>| {
+                let (sx, sy) = if ortho { (xs, ys) } else { (xs / zs, ys / zs) };
+                let (px, py) = ((sx - bx) * inv_ax, (sy - by) * inv_ay);
+                if !(px.is_finite() && py.is_finite()) {
+                    return;
+                }
+                let lo = Vec2::new(px.min_element(), py.min_element());
+                let hi = Vec2::new(px.max_element(), py.max_element());
+                if let Some([x0, y0, x1, y1]) = pixels_between(lo, hi, window, radius) {
+                    let tiles = [
+                        ((x0 - window.x0) / TILE) as u16,
+                        ((y0 - window.y0) / TILE) as u16,
+                        ((x1 - window.x0) / TILE) as u16,
+                        ((y1 - window.y0) / TILE) as u16,
+                    ];
+                    let p = [
+                        Vec2::new(px.x, py.x),
+                        Vec2::new(px.y, py.y),
+                        Vec2::new(px.z, py.z),
+                    ];
+                    let triangle = i as u32;
+                    out.push(ScreenTri { p, k, triangle }, tiles);
+                }
             };
-            Vec2::new((sx - bx) * inv_ax, (sy - by) * inv_ay)
-        };
-        // The outcode of `planes` above, written out (the same
-        // comparisons, a · q + d > 0, without the zero terms).
-        let code = |q: Vec3| -> u8 {
-            if ortho {
-                u8::from(-q.z > 0.0)
-                    | u8::from(q.x - gx > 0.0) << 1
-                    | u8::from(-q.x - gx > 0.0) << 2
-                    | u8::from(q.y - gy > 0.0) << 3
-                    | u8::from(-q.y - gy > 0.0) << 4
-            } else {
-                u8::from(-q.z + 1e-7 > 0.0)
-                    | u8::from(q.x - gx * q.z > 0.0) << 1
-                    | u8::from(-q.x - gx * q.z > 0.0) << 2
-                    | u8::from(q.y - gy * q.z > 0.0) << 3
-                    | u8::from(-q.y - gy * q.z > 0.0) << 4
-            }
-        };
-        let tris: Chunked<ScreenTri> = par_collect(scene.triangle_count(), |i, out| {
-            let (v, _) = scene.triangle(i);
-            let q = [
-                camera.view_of(v[0]),
-                camera.view_of(v[1]),
-                camera.view_of(v[2]),
-            ];
-            let codes = [code(q[0]), code(q[1]), code(q[2])];
-            if codes[0] & codes[1] & codes[2] != 0 {
-                // Wholly beyond one clip plane.
-                return;
-            }
-            let n = (q[1] - q[0]).cross(q[2] - q[0]);
-            // The depth key's plane: perspective 1/s with
-            // s = c / (n · (sx, sy, 1)); orthographic −s with
-            // s = (c − n.x sx − n.y sy) / n.z.
-            let c = n.dot(q[0]);
-            let (num, den) = if ortho {
-                ([n.x, n.y, -c], n.z)
-            } else {
-                ([n.x, n.y, n.z], c)
-            };
-            let inv = 1.0 / den;
-            let k = [
-                num[0] * ax * inv,
-                num[1] * ay * inv,
-                (num[0] * bx + num[1] * by + num[2]) * inv,
-            ];
-            // Edge-on (the plane holds the eye, or is parallel to
-            // orthographic rays): it covers no area.
-            if !(k[0].is_finite() && k[1].is_finite() && k[2].is_finite() && den != 0.0) {
-                return;
-            }
-            let inside = codes[0] | codes[1] | codes[2] == 0;
-            let mut push = |poly: &[Vec3]| {
-                for j in 1..poly.len().saturating_sub(1) {
-                    let p = [to_pixel(poly[0]), to_pixel(poly[j]), to_pixel(poly[j + 1])];
-                    if !p.iter().all(|p| p.is_finite()) {
-                        continue;
-                    }
-                    if let Some([x0, y0, x1, y1]) = pixel_range(&p, window, radius) {
-                        out.push(ScreenTri {
-                            p,
-                            k,
-                            triangle: i as u32,
-                            tiles: [
-                                ((x0 - window.x0) / TILE) as u16,
-                                ((y0 - window.y0) / TILE) as u16,
-                                ((x1 - window.x0) / TILE) as u16,
-                                ((y1 - window.y0) / TILE) as u16,
-                            ],
-                        });
+        let tris: Binned<ScreenTri> =
+            par_bin(scene.triangle_count(), tiles_x, tiles_y, |i, out| {
+                let (v, _) = scene.triangle(i);
+                let q = [
+                    camera.view_of(v[0]),
+                    camera.view_of(v[1]),
+                    camera.view_of(v[2]),
+                ];
+                let lanes = transpose(&q, 0, 1, 2);
+                let (outside, inside) = clip_test(lanes, &planes);
+                if outside {
+                    // Wholly beyond one clip plane.
+                    return;
+                }
+                let n = (q[1] - q[0]).cross(q[2] - q[0]);
+                // The depth key's plane: perspective 1/s with
+                // s = c / (n · (sx, sy, 1)); orthographic −s with
+                // s = (c − n.x sx − n.y sy) / n.z.
+                let c = n.dot(q[0]);
+                let (num, den) = if ortho {
+                    ([n.x, n.y, -c], n.z)
+                } else {
+                    ([n.x, n.y, n.z], c)
+                };
+                let inv = 1.0 / den;
+                let k = [
+                    num[0] * ax * inv,
+                    num[1] * ay * inv,
+                    (num[0] * bx + num[1] * by + num[2]) * inv,
+                ];
+                // Edge-on (the plane holds the eye, or is parallel to
+                // orthographic rays): it covers no area.
+                if !(k[0].is_finite() && k[1].is_finite() && k[2].is_finite() && den != 0.0) {
+                    return;
+                }
+                if inside {
+                    keep(lanes, k, i, out);
+                } else {
+                    let poly = clip(&q, &planes);
+                    for j in 1..poly.len().saturating_sub(1) {
+                        keep(transpose(&poly, 0, j, j + 1), k, i, out);
                     }
                 }
-            };
-            if inside {
-                push(&q);
-            } else {
-                push(&clip(&q, &planes));
-            }
-        });
-
-        // Bin: count, prefix-sum, fill (each triangle into every tile its
-        // samples' footprint can reach).
-        let tiles_x = window.width().div_ceil(TILE);
-        let tiles_y = window.height().div_ceil(TILE);
-        let mut counts = vec![0u32; (tiles_x * tiles_y) as usize + 1];
-        for (_, t) in tris.iter() {
-            let r = t.tiles.map(u32::from);
-            for ty in r[1]..=r[3] {
-                for tx in r[0]..=r[2] {
-                    counts[(ty * tiles_x + tx) as usize + 1] += 1;
-                }
-            }
-        }
-        for i in 1..counts.len() {
-            counts[i] += counts[i - 1];
-        }
-        let offsets = counts;
-        let mut cursor = offsets.clone();
-        let mut items = vec![0u64; *offsets.last().unwrap_or(&0) as usize];
-        for (i, t) in tris.iter() {
-            let r = t.tiles.map(u32::from);
-            for ty in r[1]..=r[3] {
-                for tx in r[0]..=r[2] {
-                    let slot = &mut cursor[(ty * tiles_x + tx) as usize];
-                    items[*slot as usize] = i;
-                    *slot += 1;
-                }
-            }
-        }
+            });
         Self {
             tris,
-            offsets,
-            items,
             empty: if ortho { f32::NEG_INFINITY } else { 0.0 },
             radius,
         }
@@ -258,14 +208,9 @@ impl Primary {
         ids[..n].fill(NO_TRIANGLE);
         keys.clear();
         keys.resize(n, self.empty);
-        let (lo, hi) = (
-            self.offsets[index] as usize,
-            self.offsets[index + 1] as usize,
-        );
         let tw = win.width() as usize;
         let spp = spp as usize;
-        for &i in &self.items[lo..hi] {
-            let t = self.tris.get(i);
+        for t in self.tris.bin(index) {
             let Some(edges) = edges(t) else { continue };
             let Some([x0, y0, x1, y1]) = pixel_range(&t.p, win, self.radius) else {
                 continue;
@@ -322,13 +267,23 @@ fn edges(t: &ScreenTri) -> Option<[[f32; 3]; 3]> {
 /// fall within [`EDGE_SLACK`] of the triangle with image-space vertices `p`.
 #[inline]
 fn pixel_range(p: &[Vec2; 3], win: Window, radius: f32) -> Option<[u32; 4]> {
-    let lo = p[0].min(p[1]).min(p[2]) - Vec2::splat(EDGE_SLACK + radius + 0.5);
-    let hi = p[0].max(p[1]).max(p[2]) + Vec2::splat(EDGE_SLACK + radius - 0.5);
-    let (x0, y0) = (ceil(lo.x).max(win.x0 as f32), ceil(lo.y).max(win.y0 as f32));
-    let (x1, y1) = (
-        floor(hi.x).min((win.x1 - 1) as f32),
-        floor(hi.y).min((win.y1 - 1) as f32),
-    );
+    pixels_between(
+        p[0].min(p[1]).min(p[2]),
+        p[0].max(p[1]).max(p[2]),
+        win,
+        radius,
+    )
+}
+
+/// [`pixel_range`] of a triangle whose vertices span `lo ..= hi` (image
+/// pixels, finite).
+#[inline]
+fn pixels_between(lo: Vec2, hi: Vec2, win: Window, radius: f32) -> Option<[u32; 4]> {
+    let lo = lo - Vec2::splat(EDGE_SLACK + radius + 0.5);
+    let hi = hi + Vec2::splat(EDGE_SLACK + radius - 0.5);
+    let [x0, y0, x1, y1] = ceil2_floor2([lo.x, lo.y, hi.x, hi.y]);
+    let (x0, y0) = (x0.max(win.x0 as f32), y0.max(win.y0 as f32));
+    let (x1, y1) = (x1.min((win.x1 - 1) as f32), y1.min((win.y1 - 1) as f32));
     if !(x0 <= x1 && y0 <= y1) {
         return None;
     }

@@ -2,8 +2,9 @@
 
 use crate::camera::Camera;
 use crate::error::RenderError;
+use crate::packet::PacketRay;
 use crate::sample::{pixel_seed, Filter, Pattern};
-use crate::scene::Scene;
+use crate::scene::{Hit, Scene};
 use crate::shadow::SceneOccluder;
 use crate::visible::{Primary, Visibility, NO_TRIANGLE};
 use glam::Vec3;
@@ -362,6 +363,35 @@ struct Context<'a> {
     primary: Option<Primary>,
 }
 
+/// What visibility found for the samples of a pixel.
+#[derive(Clone, Copy)]
+enum Found<'b> {
+    /// Each sample's triangle proposed by the raster.
+    Raster(&'b [u32]),
+    /// Each sample's hit, traced in packets.
+    Traced(&'b [Option<Hit>]),
+}
+
+impl Found<'_> {
+    /// Sample `s`'s.
+    #[inline]
+    fn sample(self, s: usize) -> SampleHit {
+        match self {
+            Found::Raster(ids) => SampleHit::Proposed(ids[s]),
+            Found::Traced(hits) => SampleHit::Traced(hits[s]),
+        }
+    }
+}
+
+/// What visibility found for one sample.
+#[derive(Clone, Copy)]
+enum SampleHit {
+    /// The raster's proposed triangle, to confirm ([`NO_TRIANGLE`]: none).
+    Proposed(u32),
+    /// The traced hit.
+    Traced(Option<Hit>),
+}
+
 /// What a camera sample that hits a surface sees (the light shares are
 /// written to a caller's buffer).
 struct SurfaceSample {
@@ -397,6 +427,7 @@ impl Context<'_> {
         let rows = (STRIP_SAMPLES / (window.width() as usize * spp)).max(1) as u32;
         let mut offsets = Vec::new();
         let (mut xs, mut ys, mut ids, mut keys) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let mut packet = (Vec::new(), Vec::new());
         for y0 in (window.y0..window.y1).step_by(rows as usize) {
             let strip = Window {
                 y0,
@@ -408,6 +439,7 @@ impl Context<'_> {
                 strip,
                 &mut offsets,
                 (&mut xs, &mut ys, &mut ids, &mut keys),
+                (&mut packet.0, &mut packet.1),
                 &mut tile,
                 &mut shares,
                 &mut sums,
@@ -425,6 +457,7 @@ impl Context<'_> {
         strip: Window,
         offsets: &mut Vec<(f32, f32)>,
         (xs, ys, ids, keys): (&mut Vec<f32>, &mut Vec<f32>, &mut Vec<u32>, &mut Vec<f32>),
+        (rays, hits): (&mut Vec<PacketRay>, &mut Vec<Option<Hit>>),
         tile: &mut Tile,
         shares: &mut [Vec3],
         sums: &mut [Vec3],
@@ -463,28 +496,56 @@ impl Context<'_> {
             primary.rasterize(index, strip, self.spp, xs, ys, ids, keys);
             true
         } else {
+            // Traced visibility: every camera ray of the strip through the
+            // BVH in packets of consecutive samples (a pixel's samples, or
+            // neighbouring pixels of a row), which give each ray the hit
+            // `Scene::intersect` gives it.
+            rays.clear();
+            let mut k = 0;
+            for y in strip.y0..strip.y1 {
+                for x in strip.x0..strip.x1 {
+                    let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
+                    for &(dx, dy) in &offsets[k..k + spp] {
+                        let ray = self.camera.ray(cx + dx, cy + dy);
+                        rays.push(PacketRay {
+                            origin: ray.origin,
+                            direction: ray.direction,
+                            t_min: 0.0,
+                            t_max: f32::INFINITY,
+                        });
+                    }
+                    k += spp;
+                }
+            }
+            hits.clear();
+            hits.resize(rays.len(), None);
+            self.scene.intersect_packet(rays, hits);
+            tile.bvh_rays += rays.len() as u64;
             false
         };
         let mut k = 0;
         for y in strip.y0..strip.y1 {
             for x in strip.x0..strip.x1 {
-                let proposals = rasterized.then(|| &ids[k..k + spp]);
-                self.render_pixel(x, y, &offsets[k..k + spp], proposals, tile, shares, sums);
+                let found = if rasterized {
+                    Found::Raster(&ids[k..k + spp])
+                } else {
+                    Found::Traced(&hits[k..k + spp])
+                };
+                self.render_pixel(x, y, &offsets[k..k + spp], found, tile, shares, sums);
                 k += spp;
             }
         }
     }
 
     /// Renders pixel `(x, y)` from its samples' `offsets` (pixels, from its
-    /// centre) and, when visibility is rasterized, each sample's proposed
-    /// triangle.
+    /// centre) and what visibility found for each sample.
     #[allow(clippy::too_many_arguments)]
     fn render_pixel(
         &self,
         x: u32,
         y: u32,
         offsets: &[(f32, f32)],
-        proposals: Option<&[u32]>,
+        found: Found<'_>,
         tile: &mut Tile,
         shares: &mut [Vec3],
         sums: &mut [Vec3],
@@ -508,12 +569,11 @@ impl Context<'_> {
             // coordinate of the same deterministic pattern (only drawn when
             // there is fog to march).
             let jitter = fog_pattern.as_ref().map_or(0.0, |p| p.sample(s).0);
-            let proposal = proposals.map(|p| p[s as usize]);
             let (sample, fog) = self.trace(
                 cx + dx,
                 cy + dy,
                 jitter,
-                proposal,
+                found.sample(s as usize),
                 shares,
                 &mut tile.bvh_rays,
             );
@@ -568,17 +628,18 @@ impl Context<'_> {
     /// fog extinction, plus its fog) into `shares`; returns the surface
     /// sample (`None` on a miss) and the ray's fog alone.
     ///
-    /// `proposal` is the raster's triangle for the sample (`None` when
-    /// visibility is traced): [`NO_TRIANGLE`] is a miss; a triangle the
-    /// exact ray/triangle test confirms is the hit; one it rejects sends
-    /// the ray through the BVH.
+    /// `found` is what visibility found for the sample: the raster's
+    /// proposed triangle ([`NO_TRIANGLE`] is a miss; a triangle the exact
+    /// ray/triangle test confirms is the hit; one it rejects sends the ray
+    /// through the BVH, counted in `bvh_rays`), or the hit the packet
+    /// traversal already traced.
     #[inline]
     fn trace(
         &self,
         px: f32,
         py: f32,
         jitter: f32,
-        proposal: Option<u32>,
+        found: SampleHit,
         shares: &mut [Vec3],
         bvh_rays: &mut u64,
     ) -> (Option<SurfaceSample>, Vec3) {
@@ -586,13 +647,10 @@ impl Context<'_> {
         let scene = self.scene;
         let occ = SceneOccluder::new(scene, scene.shadows());
         shares.fill(Vec3::ZERO);
-        let mut traced = || {
-            *bvh_rays += 1;
-            scene.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)
-        };
-        let found = match proposal {
-            Some(NO_TRIANGLE) => None,
-            Some(triangle) => {
+        let found = match found {
+            SampleHit::Traced(hit) => hit,
+            SampleHit::Proposed(NO_TRIANGLE) => None,
+            SampleHit::Proposed(triangle) => {
                 match scene.intersect_triangle(
                     triangle,
                     ray.origin,
@@ -600,11 +658,13 @@ impl Context<'_> {
                     0.0,
                     f32::INFINITY,
                 ) {
-                    Some(t) => Some(crate::scene::Hit { t, triangle }),
-                    None => traced(),
+                    Some(t) => Some(Hit { t, triangle }),
+                    None => {
+                        *bvh_rays += 1;
+                        scene.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)
+                    }
                 }
             }
-            None => traced(),
         };
         let Some(hit) = found else {
             let fog = match scene.fog() {

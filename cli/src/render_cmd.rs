@@ -96,10 +96,11 @@ pub struct RenderArgs {
 
     /// How camera rays find the surface they see: `raster` projects the
     /// triangles into each tile and confirms every sample's triangle with
-    /// the exact ray/triangle test (camera visibility several times
-    /// cheaper, whole renders about 1.2-1.5x faster; the same hits except
-    /// where two surfaces touch), `trace` sends every camera ray
-    /// through the BVH (the reference). Shadows, fog and everything else
+    /// the exact ray/triangle test (camera visibility 2-3 times cheaper,
+    /// whole renders about 1.1-1.2x faster; the same hits except where two
+    /// surfaces touch), `trace` sends every camera ray through the BVH, in
+    /// packets of 16 neighbouring samples (the reference). Shadows, fog
+    /// and everything else
     /// are the same either way. Overrides the scene's `[render] visibility`.
     /// [default: the scene's `[render] visibility`, itself raster by default]
     #[arg(long, value_enum, value_name = "MODE")]

@@ -172,22 +172,12 @@ impl Light {
             return out;
         }
         let k = &self.kernel;
-        // Light space: `Affine3A::transform_point3`'s sums, in its order.
-        let m = self.frame.frame_from_world();
-        let (cx, cy, cz, t) = (
-            m.matrix3.x_axis,
-            m.matrix3.y_axis,
-            m.matrix3.z_axis,
-            m.translation,
-        );
         let (px, py, pz) = (f32x8::new(p.x), f32x8::new(p.y), f32x8::new(p.z));
-        let row = |a: f32, b: f32, c: f32, d: f32| {
-            f32x8::splat(a) * px + f32x8::splat(b) * py + f32x8::splat(c) * pz + f32x8::splat(d)
-        };
+        let m = self.frame.frame_from_world();
         let (lxv, lyv, lzv) = (
-            row(cx.x, cy.x, cz.x, t.x),
-            row(cx.y, cy.y, cz.y, t.y),
-            row(cx.z, cy.z, cz.z, t.z),
+            transform_row(&m, 0, px, py, pz),
+            transform_row(&m, 1, px, py, pz),
+            transform_row(&m, 2, px, py, pz),
         );
         let (lx, ly, lz) = (lxv.to_array(), lyv.to_array(), lzv.to_array());
         let local = |i: usize| Vec3::new(lx[i], ly[i], lz[i]);
@@ -359,15 +349,9 @@ impl Blocker {
         // lanes that do not cross are sent beyond the card.
         let (hx, hy, hz) = (px + t * dx, py + t * dy, pz + t * dz);
         let m = self.card.frame_from_world();
-        let (ax, ay, az, tr) = (
-            m.matrix3.x_axis,
-            m.matrix3.y_axis,
-            m.matrix3.z_axis,
-            m.translation,
-        );
         let far = splat(f32::INFINITY);
-        let u = splat(ax.x) * hx + splat(ay.x) * hy + splat(az.x) * hz + splat(tr.x);
-        let v = splat(ax.y) * hx + splat(ay.y) * hy + splat(az.y) * hz + splat(tr.y);
+        let u = transform_row(&m, 0, hx, hy, hz);
+        let v = transform_row(&m, 1, hx, hy, hz);
         let (u, v) = (crosses.blend(u, far), crosses.blend(v, far));
         let clip = f32x8::new(self.shape.clip_lanes(&u.to_array(), &v.to_array()));
         // `Vec3::ONE` unless it crosses with a clip that is not <= 0.
@@ -376,6 +360,18 @@ impl Blocker {
         let c = self.one_minus_color;
         [c.x, c.y, c.z].map(|c| applies.blend(f32x8::ONE - dc * splat(c), f32x8::ONE))
     }
+}
+
+/// Row `row` (0, 1, 2: x, y, z) of `m.transform_point3(p)` at 8 points
+/// `(x[i], y[i], z[i])`: glam's sums in glam's order, so the same bits.
+#[inline(always)]
+fn transform_row(m: &glam::Affine3A, row: usize, x: f32x8, y: f32x8, z: f32x8) -> f32x8 {
+    let c = m.matrix3;
+    let splat = f32x8::splat;
+    splat(c.x_axis[row]) * x
+        + splat(c.y_axis[row]) * y
+        + splat(c.z_axis[row]) * z
+        + splat(m.translation[row])
 }
 
 /// `Vec3::max_element` of `(r[i], g[i], b[i])` in each lane, with its

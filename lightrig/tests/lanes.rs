@@ -49,6 +49,13 @@ fn card(name: &str, source: BlockerSource) -> BlockerDesc {
     }
 }
 
+/// A uniform `f32` in `[lo, hi]` drawn through an integer: proptest 1.12's
+/// own float-range sampler can trip a debug assertion on some seeds.
+fn span(lo: f32, hi: f32) -> impl Strategy<Value = f32> {
+    const STEPS: u32 = 1 << 20;
+    (0u32..=STEPS).prop_map(move |i| lo + (hi - lo) * (i as f32 / STEPS as f32))
+}
+
 /// A light of any shape (none, a pyramid of roundness 0, 1 or between,
 /// sheared or truncated), with or without cutoff, falloff, beam, a blocker,
 /// color and ultraviolet, radial or parallel, on or off.
@@ -56,22 +63,22 @@ fn any_light() -> impl Strategy<Value = Light> {
     (
         (
             0u8..5,
-            0.05f32..1.5,
-            0.05f32..1.5,
-            0.0f32..0.5,
-            prop_oneof![Just(0.0f32), Just(1.0f32), 0.0f32..=1.0],
-            (-0.5f32..0.5, -0.5f32..0.5),
+            span(0.05, 1.5),
+            span(0.05, 1.5),
+            span(0.0, 0.5),
+            prop_oneof![Just(0.0f32), Just(1.0f32), span(0.0, 1.0)],
+            (span(-0.5, 0.5), span(-0.5, 0.5)),
         ),
         (
             prop::bool::ANY,
-            prop_oneof![Just(0.0f32), 0.5f32..3.0],
-            prop_oneof![Just(0.0f32), 0.5f32..3.0],
+            prop_oneof![Just(0.0f32), span(0.5, 3.0)],
+            prop_oneof![Just(0.0f32), span(0.5, 3.0)],
             0u8..3,
         ),
         (
             prop::bool::ANY,
             prop::bool::ANY,
-            0.0f32..2.0,
+            span(0.0, 2.0),
             prop::bool::ANY,
         ),
     )
@@ -140,7 +147,7 @@ fn any_light() -> impl Strategy<Value = Light> {
 /// Points around the light's cone, its apex, behind it, and not finite.
 fn point() -> impl Strategy<Value = Vec3> {
     prop_oneof![
-        8 => (-3.0f32..3.0, -1.0f32..9.0, -3.0f32..3.0).prop_map(|(x, y, z)| Vec3::new(x, y, z)),
+        8 => (span(-3.0, 3.0), span(-1.0, 9.0), span(-3.0, 3.0)).prop_map(|(x, y, z)| Vec3::new(x, y, z)),
         1 => Just(Vec3::new(0.5, 4.0, 0.25)),
         1 => Just(Vec3::new(f32::NAN, 0.0, 0.0)),
         1 => Just(Vec3::new(0.0, f32::INFINITY, 0.0)),

@@ -88,12 +88,20 @@ fn special_points_are_soft_clip() {
     }
 }
 
+/// A uniform `f32` in `[lo, hi]` drawn through an integer: proptest 1.12's
+/// own float-range sampler can trip a debug assertion on some seeds, and
+/// this test draws many floats per case.
+fn span(lo: f32, hi: f32) -> impl Strategy<Value = f32> {
+    const STEPS: u32 = 1 << 20;
+    (0u32..=STEPS).prop_map(move |i| lo + (hi - lo) * (i as f32 / STEPS as f32))
+}
+
 /// A coordinate for the lanes test: anywhere, near the radii (where the
 /// quick tests' margin matters), on an axis, or not finite.
 fn lane_coordinate() -> impl Strategy<Value = f32> {
     prop_oneof![
-        4 => -6.0f32..6.0,
-        2 => (0.0f32..5.0, 0.999f32..1.001, any::<bool>()).prop_map(|(r, l, neg)| {
+        4 => span(-6.0, 6.0),
+        2 => (span(0.0, 5.0), span(0.999, 1.001), any::<bool>()).prop_map(|(r, l, neg)| {
             if neg { -r * l } else { r * l }
         }),
         1 => Just(0.0f32),
@@ -114,7 +122,7 @@ proptest! {
         s in any_shape(),
         xs in proptest::array::uniform8(lane_coordinate()),
         ys in proptest::array::uniform8(lane_coordinate()),
-        near in proptest::array::uniform8(0.0f32..=std::f32::consts::FRAC_PI_2),
+        near in proptest::array::uniform8(span(0.0, std::f32::consts::FRAC_PI_2)),
         on in proptest::array::uniform8(0u8..4),
     ) {
         // Some lanes on the inner or outer curve (scaled by ~1), the rest

@@ -139,7 +139,7 @@ impl From<CompressionArg> for render::ExrCompression {
             CompressionArg::Zip => render::ExrCompression::Zip,
             CompressionArg::Rle => render::ExrCompression::Rle,
             CompressionArg::Piz => render::ExrCompression::Piz,
-            CompressionArg::None => render::ExrCompression::None,
+            CompressionArg::None => render::ExrCompression::Uncompressed,
         }
     }
 }

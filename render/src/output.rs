@@ -43,7 +43,7 @@ pub enum ExrCompression {
     /// (40 MB) on rendered images.
     Piz,
     /// No compression: the fastest to write, 4 times ZIP's size (120 MB).
-    None,
+    Uncompressed,
 }
 
 /// Writes the frame's AOVs as one ZIP-compressed EXR (layout in the module
@@ -108,7 +108,7 @@ pub fn write_exr_with(
                 ExrCompression::Zip => Compression::ZIP1,
                 ExrCompression::Rle => Compression::RLE,
                 ExrCompression::Piz => Compression::PIZ,
-                ExrCompression::None => Compression::Uncompressed,
+                ExrCompression::Uncompressed => Compression::Uncompressed,
             },
             blocks: Blocks::ScanLines,
             line_order: LineOrder::Increasing,

@@ -75,6 +75,45 @@ pub struct PacketRay {
 /// packet that would overflow the stack after all.
 const STACK: usize = 256;
 
+/// A traversal stack of at most [`STACK`] entries, without initializing
+/// the array up front.
+struct Stack<T: Copy> {
+    items: [MaybeUninit<T>; STACK],
+    len: usize,
+}
+
+impl<T: Copy> Stack<T> {
+    #[inline(always)]
+    fn new() -> Self {
+        Self {
+            items: [MaybeUninit::uninit(); STACK],
+            len: 0,
+        }
+    }
+
+    /// Pushes `item`; false (and nothing pushed) when full.
+    #[inline(always)]
+    fn push(&mut self, item: T) -> bool {
+        if self.len == STACK {
+            return false;
+        }
+        self.items[self.len].write(item);
+        self.len += 1;
+        true
+    }
+
+    /// The last pushed entry, or `None` when empty.
+    #[inline(always)]
+    fn pop(&mut self) -> Option<T> {
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        // SAFETY: every entry below `len` was written by `push`.
+        Some(unsafe { self.items[self.len].assume_init() })
+    }
+}
+
 /// The rays of a packet, one lane each (structure of arrays).
 struct Lanes<const N: usize> {
     ox: [f32; N],
@@ -442,8 +481,7 @@ fn lane_closest<const N: usize>(
     best: &mut Best<N>,
 ) -> bool {
     let mut ray = lane_ray(l, k);
-    let mut stack = [MaybeUninit::<u32>::uninit(); STACK];
-    let mut sp = 0usize;
+    let mut stack = Stack::<u32>::new();
     let mut current = index as usize;
     loop {
         let a = &nodes[current];
@@ -474,23 +512,17 @@ fn lane_closest<const N: usize>(
         }
         current = match (go1, go2) {
             (true, true) => {
-                if sp == STACK {
+                if !stack.push(n2.first_index) {
                     return false;
                 }
-                stack[sp].write(n2.first_index);
-                sp += 1;
                 n1.first_index as usize
             }
             (true, false) => n1.first_index as usize,
             (false, true) => n2.first_index as usize,
-            (false, false) => {
-                if sp == 0 {
-                    return true;
-                }
-                sp -= 1;
-                // SAFETY: written before `sp` was raised past it.
-                unsafe { stack[sp].assume_init() as usize }
-            }
+            (false, false) => match stack.pop() {
+                Some(next) => next as usize,
+                None => return true,
+            },
         };
     }
 }
@@ -518,8 +550,7 @@ fn closest<const N: usize>(
         leaf_closest(root, &t_root, tris, l, m, best);
         return true;
     }
-    let mut stack = [MaybeUninit::<(u32, u32)>::uninit(); STACK];
-    let mut sp = 0usize;
+    let mut stack = Stack::<(u32, u32)>::new();
     let mut current = (root.first_index, m);
     loop {
         let (index, mask) = current;
@@ -532,12 +563,10 @@ fn closest<const N: usize>(
                     return false;
                 }
             }
-            if sp == 0 {
-                return true;
+            match stack.pop() {
+                Some(next) => current = next,
+                None => return true,
             }
-            sp -= 1;
-            // SAFETY: written before `sp` was raised past it.
-            current = unsafe { stack[sp].assume_init() };
             continue;
         }
         let a = &nodes[index as usize];
@@ -580,23 +609,17 @@ fn closest<const N: usize>(
         }
         current = match (go1 != 0, go2 != 0) {
             (true, true) => {
-                if sp == STACK {
+                if !stack.push((n2.first_index, go2)) {
                     return false;
                 }
-                stack[sp].write((n2.first_index, go2));
-                sp += 1;
                 (n1.first_index, go1)
             }
             (true, false) => (n1.first_index, go1),
             (false, true) => (n2.first_index, go2),
-            (false, false) => {
-                if sp == 0 {
-                    return true;
-                }
-                sp -= 1;
-                // SAFETY: written before `sp` was raised past it.
-                unsafe { stack[sp].assume_init() }
-            }
+            (false, false) => match stack.pop() {
+                Some(next) => next,
+                None => return true,
+            },
         };
     }
 }
@@ -626,8 +649,7 @@ fn lane_occluded<const N: usize>(
         let (n, hit) = box_one(node, &ray, t_max);
         (n, hit & (n < t_max))
     };
-    let mut stack = [MaybeUninit::<u32>::uninit(); STACK];
-    let mut sp = 0usize;
+    let mut stack = Stack::<u32>::new();
     let mut current = index as usize;
     loop {
         let a = &nodes[current];
@@ -661,23 +683,17 @@ fn lane_occluded<const N: usize>(
         }
         current = match (go1, go2) {
             (true, true) => {
-                if sp == STACK {
+                if !stack.push(n2.first_index) {
                     return None;
                 }
-                stack[sp].write(n2.first_index);
-                sp += 1;
                 n1.first_index as usize
             }
             (true, false) => n1.first_index as usize,
             (false, true) => n2.first_index as usize,
-            (false, false) => {
-                if sp == 0 {
-                    return Some(false);
-                }
-                sp -= 1;
-                // SAFETY: written before `sp` was raised past it.
-                unsafe { stack[sp].assume_init() as usize }
-            }
+            (false, false) => match stack.pop() {
+                Some(next) => next as usize,
+                None => return Some(false),
+            },
         };
     }
 }
@@ -730,8 +746,7 @@ fn occluded<const N: usize>(
         leaf(root, alive, &mut alive, &mut occl);
         return Some(occl);
     }
-    let mut stack = [MaybeUninit::<(u32, u32)>::uninit(); STACK];
-    let mut sp = 0usize;
+    let mut stack = Stack::<(u32, u32)>::new();
     let mut current = (root.first_index, alive);
     loop {
         let (index, mask) = current;
@@ -751,14 +766,13 @@ fn occluded<const N: usize>(
                 }
             }
             current = loop {
-                if sp == 0 || alive == 0 {
+                if alive == 0 {
                     return Some(occl);
                 }
-                sp -= 1;
-                // SAFETY: written before `sp` was raised past it.
-                let next = unsafe { stack[sp].assume_init() };
-                if next.1 & alive != 0 {
-                    break next;
+                match stack.pop() {
+                    Some(next) if next.1 & alive != 0 => break next,
+                    Some(_) => {}
+                    None => return Some(occl),
                 }
             };
             continue;
@@ -798,24 +812,18 @@ fn occluded<const N: usize>(
         }
         current = match (go1 != 0, go2 != 0) {
             (true, true) => {
-                if sp == STACK {
+                if !stack.push((n2.first_index, go2)) {
                     return None;
                 }
-                stack[sp].write((n2.first_index, go2));
-                sp += 1;
                 (n1.first_index, go1)
             }
             (true, false) => (n1.first_index, go1),
             (false, true) => (n2.first_index, go2),
             (false, false) => loop {
-                if sp == 0 {
-                    return Some(occl);
-                }
-                sp -= 1;
-                // SAFETY: written before `sp` was raised past it.
-                let next = unsafe { stack[sp].assume_init() };
-                if next.1 & alive != 0 {
-                    break next;
+                match stack.pop() {
+                    Some(next) if next.1 & alive != 0 => break next,
+                    Some(_) => {}
+                    None => return Some(occl),
                 }
             },
         };

@@ -363,6 +363,23 @@ struct Context<'a> {
     primary: Option<Primary>,
 }
 
+/// Calls `f` with every sample's continuous image position in `strip`, in
+/// the order of `offsets` (each sample's offset from its pixel's centre,
+/// `spp` per pixel, pixels row-major).
+#[inline(always)]
+fn each_position(strip: Window, spp: usize, offsets: &[(f32, f32)], mut f: impl FnMut(f32, f32)) {
+    let mut k = 0;
+    for y in strip.y0..strip.y1 {
+        for x in strip.x0..strip.x1 {
+            let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
+            for &(dx, dy) in &offsets[k..k + spp] {
+                f(cx + dx, cy + dy);
+            }
+            k += spp;
+        }
+    }
+}
+
 /// What visibility found for the samples of a pixel.
 #[derive(Clone, Copy)]
 enum Found<'b> {
@@ -480,17 +497,10 @@ impl Context<'_> {
         let rasterized = if let Some(primary) = &self.primary {
             xs.clear();
             ys.clear();
-            let mut k = 0;
-            for y in strip.y0..strip.y1 {
-                for x in strip.x0..strip.x1 {
-                    let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
-                    for &(dx, dy) in &offsets[k..k + spp] {
-                        xs.push(cx + dx);
-                        ys.push(cy + dy);
-                    }
-                    k += spp;
-                }
-            }
+            each_position(strip, spp, offsets, |px, py| {
+                xs.push(px);
+                ys.push(py);
+            });
             ids.clear();
             ids.resize(xs.len(), NO_TRIANGLE);
             primary.rasterize(index, strip, self.spp, xs, ys, ids, keys);
@@ -501,22 +511,15 @@ impl Context<'_> {
             // neighbouring pixels of a row), which give each ray the hit
             // `Scene::intersect` gives it.
             rays.clear();
-            let mut k = 0;
-            for y in strip.y0..strip.y1 {
-                for x in strip.x0..strip.x1 {
-                    let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
-                    for &(dx, dy) in &offsets[k..k + spp] {
-                        let ray = self.camera.ray(cx + dx, cy + dy);
-                        rays.push(PacketRay {
-                            origin: ray.origin,
-                            direction: ray.direction,
-                            t_min: 0.0,
-                            t_max: f32::INFINITY,
-                        });
-                    }
-                    k += spp;
-                }
-            }
+            each_position(strip, spp, offsets, |px, py| {
+                let ray = self.camera.ray(px, py);
+                rays.push(PacketRay {
+                    origin: ray.origin,
+                    direction: ray.direction,
+                    t_min: 0.0,
+                    t_max: f32::INFINITY,
+                });
+            });
             hits.clear();
             hits.resize(rays.len(), None);
             self.scene.intersect_packet(rays, hits);

@@ -575,6 +575,18 @@ mod output {
     use super::*;
     use exr::prelude::*;
 
+    /// The first layer of the EXR at `path`, every channel, flat samples.
+    fn read_exr(path: &std::path::Path) -> Image<Layer<AnyChannels<FlatSamples>>> {
+        read()
+            .no_deep_data()
+            .largest_resolution_level()
+            .all_channels()
+            .first_valid_layer()
+            .all_attributes()
+            .from_file(path)
+            .unwrap()
+    }
+
     #[test]
     fn exr_round_trip_with_the_expected_channels_and_windows() {
         let dir = tempfile::tempdir().unwrap();
@@ -596,14 +608,7 @@ mod output {
         .unwrap();
         render::write_exr(&frame, &path).unwrap();
 
-        let image = read()
-            .no_deep_data()
-            .largest_resolution_level()
-            .all_channels()
-            .first_valid_layer()
-            .all_attributes()
-            .from_file(&path)
-            .unwrap();
+        let image = read_exr(&path);
         let layer = &image.layer_data;
         let mut names: Vec<String> = layer
             .channel_data
@@ -683,14 +688,7 @@ mod output {
         let read_back = |c: render::ExrCompression| {
             let path = dir.path().join(format!("{c:?}.exr"));
             render::write_exr_with(&frame, &path, c).unwrap();
-            let image = read()
-                .no_deep_data()
-                .largest_resolution_level()
-                .all_channels()
-                .first_valid_layer()
-                .all_attributes()
-                .from_file(&path)
-                .unwrap();
+            let image = read_exr(&path);
             let channels: Vec<(String, Vec<u32>)> = image
                 .layer_data
                 .channel_data
@@ -710,7 +708,7 @@ mod output {
         };
         let (zip, zip_size) = read_back(render::ExrCompression::Zip);
         assert_eq!(zip.len(), 19);
-        let (none, none_size) = read_back(render::ExrCompression::None);
+        let (none, none_size) = read_back(render::ExrCompression::Uncompressed);
         for c in [render::ExrCompression::Rle, render::ExrCompression::Piz] {
             let (channels, size) = read_back(c);
             assert_eq!(channels, zip, "{c:?}");

@@ -186,8 +186,7 @@ impl Light {
         let mut dead = 0u32;
         let dead_where = |a: f32x8| a.cmp_le(f32x8::ZERO).move_mask() as u32;
         if let Some(c) = &k.cut {
-            let z = lz;
-            atten = f32x8::new(std::array::from_fn(|i| c.eval(z[i])));
+            atten = f32x8::new(std::array::from_fn(|i| c.eval(lz[i])));
             dead = dead_where(atten);
             if dead == ALL {
                 return out;

@@ -20,7 +20,7 @@ export PEERS_HOME=${PEERS_HOME:-$HOME/.cache/lightrig-peers}
 PY=$PEERS_HOME/venv/bin/python
 OUT=bench/out; mkdir -p "$OUT"
 
-cargo build --release -p cli >/dev/null
+cargo build --release -p lightrig-cli >/dev/null
 BIN=target/release/lightrig
 
 # The shared OBJ with an mtllib line, so each group gets its albedo.

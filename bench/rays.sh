@@ -29,7 +29,7 @@ PY=$PEERS_HOME/venv/bin/python
 OUT=bench/out; mkdir -p "$OUT"
 TARGET=${CARGO_TARGET_DIR:-target}
 
-cargo build --release -p render --example rays >/dev/null
+cargo build --release -p lightrig-render --example rays >/dev/null
 BIN=$TARGET/release/examples/rays
 [ -x "$PY" ] || { echo "no peer venv at $PY (see $PEERS/run_all.sh)" >&2; exit 1; }
 

@@ -22,7 +22,7 @@ PY=$PEERS_HOME/venv/bin/python
 OUT=bench/out; mkdir -p "$OUT"
 CSV=$OUT/scaling.csv
 
-cargo build --release -p cli >/dev/null
+cargo build --release -p lightrig-cli >/dev/null
 BIN=target/release/lightrig
 
 # The shared OBJ with an mtllib line, so each group gets its albedo.

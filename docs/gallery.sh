@@ -35,7 +35,7 @@ case "$PROFILE" in
 esac
 
 echo "building ($PROFILE)..." >&2
-cargo build -q $flag -p cli
+cargo build -q $flag -p lightrig-cli
 cargo build -q $flag -p tests --example gallery
 
 scratch=$(mktemp -d)

@@ -31,7 +31,7 @@ pub struct CheckArgs {
 
 /// Runs the check.
 pub fn run(args: CheckArgs) -> Result<()> {
-    let sequence = lightrig::rig::Sequence::load(&args.scene).map_err(rig_report)?;
+    let sequence = rig::Sequence::load(&args.scene).map_err(rig_report)?;
     let frames: Vec<f32> = match (args.all_frames, sequence.frames()) {
         (true, Some(range)) => range.iter().map(|f| f as f32).collect(),
         _ => vec![sequence.default_frame()],

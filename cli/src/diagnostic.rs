@@ -1,13 +1,13 @@
 //! Turning library errors into miette reports that point at the file,
 //! line and key.
 
-use lightrig::Document;
 use miette::{LabeledSpan, MietteDiagnostic, NamedSource, Report};
+use rig::Document;
 
 /// A `.rig` reader error as a miette report: the file (and the included
 /// file, when the problem is there), a label at the offending key or value,
 /// and the "did you mean" help.
-pub fn rig_report(e: lightrig::rig::Error) -> Report {
+pub fn rig_report(e: rig::Error) -> Report {
     let file = e
         .file()
         .map_or_else(|| "<input>".to_string(), |p| p.display().to_string());

@@ -4,8 +4,9 @@
 
 use crate::diagnostic::{rig_report, scene_context};
 use glam::Vec3;
-use lightrig::{select, Document, Light};
+use lightrig::Light;
 use miette::{miette, IntoDiagnostic, Result, WrapErr};
+use rig::{select, Document};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
@@ -101,8 +102,8 @@ fn read_points(path: &Path) -> Result<Vec<Vec3>> {
 /// Runs the probe.
 pub fn run(args: ProbeArgs) -> Result<()> {
     let doc = match args.frame {
-        Some(frame) => lightrig::rig::load_frame(&args.scene, frame),
-        None => lightrig::rig::load(&args.scene),
+        Some(frame) => rig::load_frame(&args.scene, frame),
+        None => rig::load(&args.scene),
     }
     .map_err(rig_report)?;
     let mut points = args.at.clone();

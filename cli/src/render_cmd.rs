@@ -1,10 +1,10 @@
 //! `lightrig render`: read a `.rig` scene, render it, write the EXR (and
 //! optionally a PNG), print a one-line summary.
 
-use lightrig::anim::{frame_path, has_frame_pattern};
-use lightrig::FrameRange;
 use miette::miette;
 use render::{RenderOptions, Window};
+use rig::anim::{frame_path, has_frame_pattern};
+use rig::FrameRange;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -189,8 +189,7 @@ fn parse_crop(s: &str) -> Result<Window, String> {
 
 /// Runs the render: every frame asked for, each on its own.
 pub fn run(args: RenderArgs) -> miette::Result<()> {
-    let sequence =
-        lightrig::rig::Sequence::load(&args.scene).map_err(crate::diagnostic::rig_report)?;
+    let sequence = rig::Sequence::load(&args.scene).map_err(crate::diagnostic::rig_report)?;
     let range = match (args.frame, args.frames) {
         (Some(f), _) => {
             Some(FrameRange::single(f).map_err(|e| miette!("--frame: {}", e.message()))?)
@@ -200,7 +199,7 @@ pub fn run(args: RenderArgs) -> miette::Result<()> {
     };
     let frames: Vec<i64> = match range {
         Some(r) => r.iter().collect(),
-        None => vec![lightrig::rig::DEFAULT_FRAME as i64],
+        None => vec![rig::DEFAULT_FRAME as i64],
     };
     if frames.len() > 1 {
         for (flag, path) in [("-o", Some(&args.output)), ("--png", args.png.as_ref())] {
@@ -245,7 +244,7 @@ fn with_pattern(path: &Path) -> PathBuf {
 /// document of that frame, the scene built from it, the files named for it.
 fn render_frame(
     args: &RenderArgs,
-    sequence: &lightrig::rig::Sequence,
+    sequence: &rig::Sequence,
     frame_number: i64,
     label: &str,
 ) -> miette::Result<()> {

@@ -23,7 +23,7 @@ case "$PROFILE" in
     dev) flag=; bin=target/debug/lightrig ;;
     *) echo "gallery.sh: PROFILE must be release or dev" >&2; exit 2 ;;
 esac
-cargo build -q $flag -p cli
+cargo build -q $flag -p lightrig-cli
 
 out=docs/gallery/plates
 scratch=$(mktemp -d)

@@ -13,8 +13,8 @@
 //! `cargo bench -p fog -- --warm-up-time 1 --measurement-time 2`
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use fog::{Fog, HeightFalloff, Sampling, WHOLE_RAY};
 use glam::Vec3;
+use lightrig_fog::{Fog, HeightFalloff, Sampling, WHOLE_RAY};
 use std::hint::black_box;
 
 /// How many rays each benchmark cycles through (a power of two).

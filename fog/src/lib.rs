@@ -40,10 +40,10 @@
 //! form with and without extinction:
 //!
 //! ```
-//! use fog::{Fog, Sampling, WHOLE_RAY};
+//! use lightrig_fog::{Fog, Sampling, WHOLE_RAY};
 //! use glam::Vec3;
 //!
-//! # fn main() -> Result<(), fog::Error> {
+//! # fn main() -> Result<(), lightrig_fog::Error> {
 //! let (sigma, s) = (0.05, 8.0);
 //! let color = Vec3::new(0.9, 0.8, 0.7);
 //! let fog = Fog::new(sigma, color)?.with_sampling(Sampling::StepLength(0.25))?;

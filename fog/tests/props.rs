@@ -18,8 +18,8 @@
 //! - height falloff optical depth against a 20 000-interval numerical
 //!   integral in f64: 1e-4, plus 1e-6 absolute.
 
-use fog::{clip_spans, Fog, HeightFalloff, Phase, Sampling, WHOLE_RAY};
 use glam::Vec3;
+use lightrig_fog::{clip_spans, Fog, HeightFalloff, Phase, Sampling, WHOLE_RAY};
 use proptest::prelude::*;
 use std::f64::consts::PI;
 

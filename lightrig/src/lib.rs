@@ -1,6 +1,7 @@
 //! lightrig: the cinematographic light of Barzel's "Lighting Controls for
 //! Computer Cinematography" (JGT 1997), the model Pixar lit *Toy Story*
-//! with, and the `.rig` file format that describes a scene of such lights.
+//! with — one light, alone, for any renderer. (The `.rig` scene format that
+//! describes a scene of such lights is the document crate, `lightrig-rig`.)
 //!
 //! A light answers one question, as a RenderMan light shader does: given a
 //! point anywhere in space, what color arrives there and from which
@@ -28,9 +29,8 @@
 //! superellipse of appendix A (`superellipse`), the edge curves, cuton and
 //! cutoff, beam and the distance falloff of appendix B (`falloff`), the
 //! placeable projection [`projector::Frame`] shared by blockers, textures and
-//! shadow cameras, and depth-map lookups (`shadowmap`). It also owns the
-//! whole `.rig` document ([`rig`]): TOML read with spans for every key, so
-//! every error names the file, line, column and key ([`rig::Error`]).
+//! shadow cameras, and depth-map lookups (`shadowmap`). It knows nothing of
+//! files: a renderer fills in a [`LightDesc`] from its own scene.
 //!
 //! # Conventions
 //! - World space is right-handed, Y up. Light space: apex at the origin,
@@ -41,8 +41,7 @@
 //!   half-angles); distances are world (light-space) units; angles are
 //!   radians in code and degrees in `.rig` files.
 //! - Colors are linear RGB, plus a fourth "ultraviolet" channel.
-//! - `docs/light-model.md` states each stage exactly; `docs/rig-format.md`
-//!   lists every key with unit, range and default.
+//! - `docs/light-model.md` states each stage exactly.
 //!
 //! # Example
 //! ```
@@ -76,23 +75,12 @@
 //! assert!((edge.factors.shape - 0.5).abs() < 1e-4);
 //! // Outside the outer pyramid: nothing.
 //! assert!(light.illuminate(Vec3::new(3.0, 0.0, 0.0)).is_none());
-//!
-//! // The same light from a .rig file.
-//! let doc = lightrig::rig::parse_str(
-//!     "[[light]]\nname = \"key\"\nfrom = [0, 4, 0]\nto = [0, 0, 0]\nwidth = 0.5\nheight = 0.5\n",
-//!     None,
-//! )
-//! .unwrap();
-//! assert_eq!(doc.lights[0].params.shape.unwrap().width, 0.5);
 //! ```
 #![deny(missing_docs)]
 
-pub mod anim;
 pub mod light;
 pub mod params;
 pub mod resources;
-pub mod rig;
-pub mod select;
 
 pub use light::{
     shadow_camera, window_frame, Factors, Illumination, IlluminationLanes, Light, LightError,

@@ -2,7 +2,7 @@
 //! textures (with the images they load), and shadows (depth maps rendered
 //! beforehand, or ray-traced through an [`Occluder`]).
 
-use crate::params::{BlockerDesc, Document, FrameDesc, Placement, ShadowDesc, TextureDesc};
+use crate::params::{BlockerDesc, FrameDesc, Placement, ShadowDesc, TextureDesc};
 use glam::{Vec2, Vec3};
 use projector::{Frame, ImageCache};
 use shadowmap::DepthMap;
@@ -38,23 +38,6 @@ impl<'a> Resources<'a> {
             images: None,
         }
     }
-
-    /// The document's blockers, textures and shadows, with these maps and
-    /// this image cache.
-    #[must_use]
-    pub fn of(
-        doc: &'a Document,
-        images: &'a ImageCache,
-        maps: &'a [Option<Arc<DepthMap>>],
-    ) -> Self {
-        Self {
-            blockers: &doc.blockers,
-            textures: &doc.textures,
-            shadows: &doc.shadows,
-            maps,
-            images: Some(images),
-        }
-    }
 }
 
 /// Where a ray-traced shadow looks for its occluders from a point.
@@ -73,7 +56,7 @@ pub enum ShadowTarget {
 pub trait Occluder {
     /// The fraction in [0, 1] of the light that reaches world point `p`
     /// unblocked by the objects that cast into shadow number `shadow`
-    /// (an index into `Document::shadows`), looking toward `target`.
+    /// (an index into [`Resources::shadows`]), looking toward `target`.
     fn visibility(&self, shadow: usize, p: Vec3, target: ShadowTarget) -> f32;
 }
 

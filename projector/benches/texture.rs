@@ -10,7 +10,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use glam::{Vec2, Vec3};
-use projector::{
+use lightrig_projector::{
     Blur, Channel, Cookie, Frame, MipImage, Noise, NoiseMode, Projection, Slide, Wrap,
 };
 use std::hint::black_box;

@@ -39,7 +39,7 @@
 //! # Example
 //! ```
 //! use glam::{Vec2, Vec3};
-//! use projector::{Blur, Channel, Cookie, Frame, MipImage, Projection};
+//! use lightrig_projector::{Blur, Channel, Cookie, Frame, MipImage, Projection};
 //! use std::sync::Arc;
 //!
 //! // A projector 5 units above the floor, looking straight down, +y toward −Z.

@@ -1,7 +1,7 @@
 //! Property tests for `Frame`: projection and its inverse agree.
 
 use glam::{Vec2, Vec3};
-use projector::{Frame, Projection};
+use lightrig_projector::{Frame, Projection};
 use proptest::prelude::*;
 
 fn v3(r: f32) -> impl Strategy<Value = Vec3> {

@@ -17,14 +17,14 @@ mod fig02;
 fn bvh_build(c: &mut Criterion) {
     let doc = fig02::fig02(160, 120, 1);
     c.bench_function("fig02 scene + BVH build", |b| {
-        b.iter(|| black_box(render::Scene::from_document(black_box(&doc)).unwrap()))
+        b.iter(|| black_box(lightrig_render::Scene::from_document(black_box(&doc)).unwrap()))
     });
 }
 
 fn primary_rays(c: &mut Criterion) {
     let (w, h) = (320u32, 240u32);
-    let scene = render::Scene::from_document(&fig02::fig02(w, h, 1)).unwrap();
-    let camera = render::Camera::new(scene.camera(), w, h).unwrap();
+    let scene = lightrig_render::Scene::from_document(&fig02::fig02(w, h, 1)).unwrap();
+    let camera = lightrig_render::Camera::new(scene.camera(), w, h).unwrap();
     let rays: Vec<_> = (0..h)
         .flat_map(|y| (0..w).map(move |x| (x, y)))
         .map(|(x, y)| camera.ray(x as f32 + 0.5, y as f32 + 0.5))
@@ -45,12 +45,12 @@ fn primary_rays(c: &mut Criterion) {
         })
     });
     // The same rays in 4 x 4 pixel blocks, one packet per block.
-    let packets: Vec<render::PacketRay> = (0..h / 4)
+    let packets: Vec<lightrig_render::PacketRay> = (0..h / 4)
         .flat_map(|by| (0..w / 4).map(move |bx| (bx, by)))
         .flat_map(|(bx, by)| (0..16).map(move |k| (4 * bx + k % 4, 4 * by + k / 4)))
         .map(|(x, y)| {
             let r = camera.ray(x as f32 + 0.5, y as f32 + 0.5);
-            render::PacketRay {
+            lightrig_render::PacketRay {
                 origin: r.origin,
                 direction: r.direction,
                 t_min: 0.0,
@@ -69,7 +69,7 @@ fn primary_rays(c: &mut Criterion) {
 }
 
 fn renders(c: &mut Criterion) {
-    let options = render::RenderOptions {
+    let options = lightrig_render::RenderOptions {
         threads: 0,
         crop: None,
         progress: false,
@@ -80,14 +80,14 @@ fn renders(c: &mut Criterion) {
         // The default (rasterized camera visibility) and the traced
         // reference, side by side.
         for (label, visibility) in [
-            ("raster", render::Visibility::Raster),
-            ("trace", render::Visibility::Trace),
+            ("raster", lightrig_render::Visibility::Raster),
+            ("trace", lightrig_render::Visibility::Trace),
         ] {
             let mut doc = fig02::fig02(w, h, spp);
             doc.render.visibility = visibility;
-            let scene = render::Scene::from_document(&doc).unwrap();
+            let scene = lightrig_render::Scene::from_document(&doc).unwrap();
             group.bench_function(format!("{w}x{h} {spp} spp {label} (camera rays)"), |b| {
-                b.iter(|| black_box(render::render(&scene, &options).unwrap()))
+                b.iter(|| black_box(lightrig_render::render(&scene, &options).unwrap()))
             });
         }
     }

@@ -1,6 +1,6 @@
 //! Measures obvhs's builders on this project's scenes: build time and
 //! single-threaded closest-hit camera rays per second, for BVH2 and CWBVH at
-//! every build preset. The figures behind `render::scene::BVH_PRESET`.
+//! every build preset. The figures behind `lightrig_render::scene::BVH_PRESET`.
 //!
 //! ```text
 //! cargo run --release -p render --example bvh_presets [-- path/to/scene.obj ...]
@@ -9,13 +9,13 @@
 //! `../shared/peers/scene.obj` (relative to the workspace).
 
 use glam::{Vec3, Vec3A};
-use lightrig::{CameraDesc, CameraProjection};
 use obvhs::bvh2::builder::build_bvh2_from_tris;
 use obvhs::cwbvh::builder::build_cwbvh_from_tris;
 use obvhs::ray::{Ray, RayHit};
 use obvhs::rt_triangle::RtTriangle;
 use obvhs::triangle::Triangle;
 use obvhs::BvhBuildParams;
+use rig::{CameraDesc, CameraProjection};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
@@ -26,10 +26,10 @@ fn fig02_triangles() -> Vec<Triangle> {
     let doc = fig02::fig02(640, 480, 1);
     let mut out = Vec::new();
     for o in &doc.objects {
-        let lightrig::Geometry::Primitive(p) = &o.geometry else {
+        let rig::Geometry::Primitive(p) = &o.geometry else {
             continue;
         };
-        let t = render::primitive::tessellate(p);
+        let t = lightrig_render::primitive::tessellate(p);
         let m = o.transform.matrix();
         for &[a, b, c] in &t.triangles {
             let v = |i: u32| Vec3A::from(m.transform_point3(t.positions[i as usize]));
@@ -44,7 +44,7 @@ fn fig02_triangles() -> Vec<Triangle> {
 }
 
 fn mesh_triangles(path: &std::path::Path) -> Vec<Triangle> {
-    let file = render::mesh::load(path).expect("mesh");
+    let file = lightrig_render::mesh::load(path).expect("mesh");
     let mut out = Vec::new();
     for part in &file.parts {
         for &[a, b, c] in &part.triangles {
@@ -59,7 +59,7 @@ fn mesh_triangles(path: &std::path::Path) -> Vec<Triangle> {
     out
 }
 
-fn camera() -> render::Camera {
+fn camera() -> lightrig_render::Camera {
     let desc = CameraDesc {
         from: Vec3::new(0.0, 1.7, 6.0),
         to: Vec3::new(0.0, 1.0, -0.3),
@@ -68,7 +68,7 @@ fn camera() -> render::Camera {
             fov_y: 40f32.to_radians(),
         },
     };
-    render::Camera::new(&desc, 640, 480).unwrap()
+    lightrig_render::Camera::new(&desc, 640, 480).unwrap()
 }
 
 fn main() {

@@ -1,9 +1,9 @@
 //! Raw ray throughput of the renderer's own BVH against `peer_embree.py`:
 //! the same workload as `../shared/peers/peer_embree.py`, through
-//! [`render::Scene::intersect`] (closest hit) and
-//! [`render::Scene::occluded_masked`] (shadow rays), and the same rays in
-//! packets through [`render::Scene::intersect_packet`] and
-//! [`render::Scene::occluded_packet`].
+//! [`lightrig_render::Scene::intersect`] (closest hit) and
+//! [`lightrig_render::Scene::occluded_masked`] (shadow rays), and the same rays in
+//! packets through [`lightrig_render::Scene::intersect_packet`] and
+//! [`lightrig_render::Scene::occluded_packet`].
 //!
 //! ```text
 //! cargo run --release -p render --example rays -- [bench/peers.rig] [--mesh small]
@@ -24,7 +24,7 @@
 //! discarded warm-up run, then the median of `--runs`.
 //!
 //! Packet mode: the same camera rays grouped by `--block` pixel blocks (4 x 4
-//! = [`render::PACKET_SIZE`] rays, in block order, set up untimed like the
+//! = [`lightrig_render::PACKET_SIZE`] rays, in block order, set up untimed like the
 //! rays themselves), one packet per block; the shadow rays of those hits in
 //! the same order, in packets of consecutive rays. Every run of the packet
 //! mode is compared with the single rays: the same `t` (bit for bit) and
@@ -112,9 +112,9 @@ fn args() -> Args {
                     h.parse().expect("block height"),
                 );
                 assert!(
-                    a.block.0 * a.block.1 <= render::PACKET_SIZE as u32,
+                    a.block.0 * a.block.1 <= lightrig_render::PACKET_SIZE as u32,
                     "a block holds at most {} rays",
-                    render::PACKET_SIZE
+                    lightrig_render::PACKET_SIZE
                 );
             }
             "--variants" => a.variants = true,
@@ -153,7 +153,7 @@ trait Tracer: Sync {
     fn occluded(&self, o: Vec3, d: Vec3, t_max: f32) -> bool;
 }
 
-impl Tracer for render::Scene {
+impl Tracer for lightrig_render::Scene {
     #[inline]
     fn closest(&self, o: Vec3, d: Vec3) -> (f32, u32) {
         match self.intersect(o, d, 0.0, f32::INFINITY) {
@@ -263,7 +263,7 @@ fn workload_cpu(
     }
 }
 
-fn shadow_rays_of(scene: &render::Scene, rays: &[(Vec3, Vec3)]) -> Vec<(Vec3, Vec3, f32)> {
+fn shadow_rays_of(scene: &lightrig_render::Scene, rays: &[(Vec3, Vec3)]) -> Vec<(Vec3, Vec3, f32)> {
     rays.iter()
         .filter_map(|&(o, d)| {
             let h = scene.intersect(o, d, 0.0, f32::INFINITY)?;
@@ -293,7 +293,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// The camera rays of the packet mode: every `block` of pixels in block
 /// order (blocks row by row, pixels row by row inside), and for each ray
 /// its pixel index.
-fn packet_rays(a: &Args, rays: &[(Vec3, Vec3)]) -> (Vec<render::PacketRay>, Vec<usize>) {
+fn packet_rays(a: &Args, rays: &[(Vec3, Vec3)]) -> (Vec<lightrig_render::PacketRay>, Vec<usize>) {
     let (bw, bh) = a.block;
     assert!(
         a.width % bw == 0 && a.height % bh == 0,
@@ -307,7 +307,7 @@ fn packet_rays(a: &Args, rays: &[(Vec3, Vec3)]) -> (Vec<render::PacketRay>, Vec<
                 for x in bx..bx + bw {
                     let i = (y * a.width + x) as usize;
                     let (origin, direction) = rays[i];
-                    out.push(render::PacketRay {
+                    out.push(lightrig_render::PacketRay {
                         origin,
                         direction,
                         t_min: 0.0,
@@ -327,8 +327,8 @@ fn packet_shadow_rays(
     rays: &[(Vec3, Vec3)],
     pixel: &[usize],
     shadow: &[(Vec3, Vec3, f32)],
-    scene: &render::Scene,
-) -> Vec<render::PacketRay> {
+    scene: &lightrig_render::Scene,
+) -> Vec<lightrig_render::PacketRay> {
     // Index of each pixel's shadow ray (pixels in order, hits only).
     let mut of_pixel = vec![usize::MAX; rays.len()];
     let mut k = 0;
@@ -344,7 +344,7 @@ fn packet_shadow_rays(
         .filter(|&&p| of_pixel[p] != usize::MAX)
         .map(|&p| {
             let (origin, direction, t_max) = shadow[of_pixel[p]];
-            render::PacketRay {
+            lightrig_render::PacketRay {
                 origin,
                 direction,
                 t_min: 0.0,
@@ -354,16 +354,16 @@ fn packet_shadow_rays(
         .collect()
 }
 
-type PacketHits = Vec<Option<render::scene::Hit>>;
+type PacketHits = Vec<Option<lightrig_render::scene::Hit>>;
 
 /// The packet mode, on `pool` (`cpu` = false) or the calling thread in its
 /// CPU time: seconds for the camera and the shadow rays, and the results.
 fn workload_packet(
-    scene: &render::Scene,
+    scene: &lightrig_render::Scene,
     pool: &rayon::ThreadPool,
     a: &Args,
-    rays: &[render::PacketRay],
-    shadow: &[render::PacketRay],
+    rays: &[lightrig_render::PacketRay],
+    shadow: &[lightrig_render::PacketRay],
 ) -> (f64, f64, PacketHits, Vec<bool>) {
     let per = (a.block.0 * a.block.1) as usize;
     let mut hits = vec![None; rays.len()];
@@ -372,7 +372,7 @@ fn workload_packet(
     let split = |n: usize, per: usize| (n.div_ceil(per).div_ceil(a.chunks.max(1)) * per).max(per);
     let (lp, ls) = (
         split(rays.len(), per),
-        split(shadow.len(), render::PACKET_SIZE),
+        split(shadow.len(), lightrig_render::PACKET_SIZE),
     );
     if a.cpu {
         let t0 = thread_cpu();
@@ -417,13 +417,13 @@ struct Measured {
 }
 
 fn measure(
-    scene: &render::Scene,
+    scene: &lightrig_render::Scene,
     pool: &rayon::ThreadPool,
     a: &Args,
     rays: &[(Vec3, Vec3)],
     shadow: &[(Vec3, Vec3, f32)],
-    prays: &[render::PacketRay],
-    pshadow: &[render::PacketRay],
+    prays: &[lightrig_render::PacketRay],
+    pshadow: &[lightrig_render::PacketRay],
 ) -> Measured {
     let run = || {
         if a.cpu {
@@ -455,13 +455,13 @@ fn measure(
 /// Packet results against single rays: mismatching camera rays (t bits or
 /// triangle) and shadow rays; prints the first few.
 fn check_packets(
-    scene: &render::Scene,
-    prays: &[render::PacketRay],
-    hits: &[Option<render::scene::Hit>],
-    pshadow: &[render::PacketRay],
+    scene: &lightrig_render::Scene,
+    prays: &[lightrig_render::PacketRay],
+    hits: &[Option<lightrig_render::scene::Hit>],
+    pshadow: &[lightrig_render::PacketRay],
     occl: &[bool],
 ) -> (usize, usize) {
-    let key = |h: Option<render::scene::Hit>| h.map(|h| (h.t.to_bits(), h.triangle));
+    let key = |h: Option<lightrig_render::scene::Hit>| h.map(|h| (h.t.to_bits(), h.triangle));
     let mut bad = 0;
     for (r, &h) in prays.iter().zip(hits) {
         let single = scene.intersect(r.origin, r.direction, r.t_min, r.t_max);
@@ -488,8 +488,8 @@ fn check_packets(
 fn main() {
     let a = args();
     let load_start = Instant::now();
-    let doc = lightrig::rig::load(&a.rig).unwrap_or_else(|e| panic!("{}: {e}", a.rig.display()));
-    let scene = render::Scene::from_document(&doc).unwrap_or_else(|e| panic!("{e}"));
+    let doc = rig::load(&a.rig).unwrap_or_else(|e| panic!("{}: {e}", a.rig.display()));
+    let scene = lightrig_render::Scene::from_document(&doc).unwrap_or_else(|e| panic!("{e}"));
     let load = load_start.elapsed().as_secs_f64();
     let stats = scene.stats();
     let rays = camera_rays(a.width, a.height);
@@ -851,7 +851,12 @@ fn bvh2_bytes(b: &Bvh2) -> usize {
     b.nodes.len() * std::mem::size_of::<Bvh2Node>()
 }
 
-fn variants(scene: &render::Scene, a: &Args, rays: &[(Vec3, Vec3)], shadow: &[(Vec3, Vec3, f32)]) {
+fn variants(
+    scene: &lightrig_render::Scene,
+    a: &Args,
+    rays: &[(Vec3, Vec3)],
+    shadow: &[(Vec3, Vec3, f32)],
+) {
     let tris: Vec<Triangle> = (0..scene.triangle_count())
         .map(|i| {
             let ([v0, v1, v2], _) = scene.triangle(i);
@@ -1018,7 +1023,7 @@ fn variants(scene: &render::Scene, a: &Args, rays: &[(Vec3, Vec3)], shadow: &[(V
     );
     for i in 0..k {
         let name = if i == 0 {
-            "render::Scene (reference)"
+            "lightrig_render::Scene (reference)"
         } else {
             &tracers[i - 1].0
         };

@@ -1,7 +1,7 @@
 //! The camera: primary rays for image positions.
 
 use glam::Vec3;
-use lightrig::{CameraDesc, CameraProjection};
+use rig::{CameraDesc, CameraProjection};
 
 /// A camera ready to generate rays for one image size.
 ///

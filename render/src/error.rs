@@ -185,7 +185,7 @@ pub enum RenderError {
 }
 
 /// How a document is named in messages: its path, or `<document>`.
-pub(crate) fn file_label(doc: &lightrig::Document) -> String {
+pub(crate) fn file_label(doc: &rig::Document) -> String {
     doc.path
         .as_ref()
         .map(|p| p.display().to_string())

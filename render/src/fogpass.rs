@@ -13,7 +13,8 @@
 
 use crate::error::RenderError;
 use glam::Vec3;
-use lightrig::{Document, FogPhase, Light, Occluder};
+use lightrig::{Light, Occluder};
+use rig::{Document, FogPhase};
 
 /// The scene's fog and which lights scatter in it.
 #[derive(Clone, Debug)]

@@ -1,4 +1,4 @@
-//! `render` turns a validated `.rig` [`Document`](lightrig::Document) into
+//! `render` turns a validated `.rig` [`Document`](rig::Document) into
 //! images: it tessellates the built-in primitives, loads OBJ and glTF meshes,
 //! builds one obvhs BVH over every triangle, traces camera rays through it in
 //! parallel 32 × 32 tiles, shades each hit with RenderMan's `plastic` under
@@ -39,6 +39,7 @@
 //! ```
 //! use glam::Vec3;
 //! use lightrig::*;
+//! use rig::*;
 //!
 //! let light = LightDesc {
 //!     name: "key".into(),
@@ -68,14 +69,14 @@
 //!     objects: vec![floor],
 //!     ..Document::default()
 //! };
-//! let scene = render::Scene::from_document(&doc)?;
-//! let frame = render::render(&scene, &render::RenderOptions::default())?;
+//! let scene = lightrig_render::Scene::from_document(&doc)?;
+//! let frame = lightrig_render::render(&scene, &lightrig_render::RenderOptions::default())?;
 //! // The floor fills the view; the key lights it (default material: 0.8 grey).
 //! let centre = frame.beauty[4 * 8 + 4];
 //! assert_eq!(centre[3], 1.0);
 //! assert!(centre[0] > 0.5 && centre[0] <= 0.8);
 //! assert_eq!(frame.lights[0].name, "key");
-//! # Ok::<(), render::RenderError>(())
+//! # Ok::<(), lightrig_render::RenderError>(())
 //! ```
 #![deny(missing_docs)]
 

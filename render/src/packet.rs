@@ -1015,7 +1015,7 @@ impl Scene {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use lightrig::{
+    use rig::{
         CameraDesc, Document, Geometry, ObjectDesc, ObjectTransform, Primitive, RenderSettings,
     };
 

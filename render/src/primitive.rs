@@ -1,7 +1,7 @@
 //! Tessellation of the built-in primitives into triangles.
 //!
 //! Everything is in the object's own space (Y up, as
-//! [`lightrig::Primitive`] documents), wound counter-clockwise seen from
+//! [`rig::Primitive`] documents), wound counter-clockwise seen from
 //! outside, so `(v1 - v0) × (v2 - v0)` points out of the solid. The renderer
 //! shades with these flat facet normals (face-forwarded to the viewer), so
 //! the densities below are chosen to make curved silhouettes and shading
@@ -18,7 +18,7 @@
 //! | torus | 2 · [`TORUS_MAJOR`] · [`TORUS_MINOR`] |
 
 use glam::Vec3;
-use lightrig::Primitive;
+use rig::Primitive;
 use std::f32::consts::TAU;
 
 /// Segments around every circle (disk, cylinder, cone, sphere's longitude):

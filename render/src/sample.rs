@@ -9,7 +9,7 @@
 //! samples never depend on which thread renders it, in what order, or on a
 //! crop window.
 
-use lightrig::PixelFilter;
+use rig::PixelFilter;
 
 /// The pattern seed of pixel `(x, y)` (full-image coordinates).
 #[inline]

@@ -9,16 +9,14 @@ use crate::primitive::tessellate;
 use crate::shade::Material;
 use crate::shadow::{shadow_pass, Shadows};
 use glam::{Mat3, Mat4, Vec3, Vec3A};
-use lightrig::{
-    CameraDesc, Document, Geometry, ImageCache, Light, LightDesc, PixelFilter, Placement,
-    Primitive, RenderSettings, Resources,
-};
+use lightrig::{ImageCache, Light, LightDesc, Placement};
 use obvhs::bvh2::builder::build_bvh2_from_tris;
 use obvhs::bvh2::Bvh2;
 use obvhs::ray::{Ray, RayHit};
 use obvhs::rt_triangle::RtTriangle;
 use obvhs::triangle::Triangle;
 use obvhs::BvhBuildParams;
+use rig::{CameraDesc, Document, Geometry, PixelFilter, Primitive, RenderSettings};
 use std::time::{Duration, Instant};
 
 /// Light names that would collide with the EXR's own layers.
@@ -138,7 +136,7 @@ impl Scene {
     /// placed by their object's transform), tessellates primitives, loads
     /// meshes, transforms everything to world space, drops degenerate
     /// triangles, records for each object the lights that light it
-    /// ([`lightrig::select::is_lit`]) and builds one BVH ([`BVH_PRESET`]).
+    /// ([`rig::select::is_lit`]) and builds one BVH ([`BVH_PRESET`]).
     ///
     /// Objects without a material get the default material; mesh parts with
     /// a file color get the default material in that color.
@@ -150,7 +148,7 @@ impl Scene {
         let mut materials: Vec<Material> = doc.materials.iter().map(Material::from_desc).collect();
         let default_material = materials.len() as u32;
         materials.push(Material::default_with_color(
-            lightrig::MaterialDesc::default().color,
+            rig::MaterialDesc::default().color,
         ));
 
         let geometry_start = Instant::now();
@@ -314,7 +312,7 @@ impl Scene {
         // loaded once, shared) and shadows.
         scene.shadows = shadow_pass(&scene, doc, &light_descs, &scene.file)?;
         let images = ImageCache::new();
-        let resources = Resources::of(doc, &images, &scene.shadows.maps);
+        let resources = doc.resources(&images, &scene.shadows.maps);
         scene.lights = light_descs
             .iter()
             .map(|l| Light::compile_with(l, &resources))
@@ -661,9 +659,9 @@ impl Scene {
 }
 
 /// Light selection: whether `light` lights `object`. The one place the
-/// renderer asks, so the rule stays in `lightrig::select`.
-fn is_lit(light: &LightDesc, object: &lightrig::ObjectDesc) -> bool {
-    lightrig::select::is_lit(light, object)
+/// renderer asks, so the rule stays in `rig::select`.
+fn is_lit(light: &LightDesc, object: &rig::ObjectDesc) -> bool {
+    rig::select::is_lit(light, object)
 }
 
 /// Barycentric (u, v) of the hit of `origin + t * direction` on `tri`

@@ -33,7 +33,8 @@
 //! distance, color white) shades to exactly 1.0.
 
 use glam::Vec3;
-use lightrig::{Illumination, Light, MaterialDesc};
+use lightrig::{Illumination, Light};
+use rig::MaterialDesc;
 
 /// A material ready for shading (see the module doc for the formula).
 #[derive(Clone, Copy, Debug, PartialEq)]

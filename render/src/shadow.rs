@@ -14,9 +14,10 @@
 use crate::error::RenderError;
 use crate::scene::Scene;
 use glam::Vec3;
-use lightrig::select::any_matches;
-use lightrig::{Document, LightDesc, Occluder, ShadowDesc, ShadowMethod, ShadowTarget};
+use lightrig::{LightDesc, Occluder, ShadowDesc, ShadowMethod, ShadowTarget};
 use rayon::prelude::*;
+use rig::select::any_matches;
+use rig::Document;
 use shadowmap::DepthMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};

@@ -42,7 +42,7 @@ use glam::{Vec2, Vec3, Vec3A};
 
 /// The scene's choice (`[render] visibility`) between this module's path
 /// and tracing every camera ray.
-pub use lightrig::Visibility;
+pub use rig::Visibility;
 
 /// How far (pixels) each triangle edge is pushed out before the coverage
 /// test: the raster must never miss a sample the tracer's test would hit.

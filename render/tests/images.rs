@@ -7,7 +7,8 @@ mod common;
 use common::fig02::{self, fig02};
 use glam::Vec3;
 use lightrig::*;
-use render::{render, Frame, RenderOptions, Scene, Window};
+use lightrig_render::{render, Frame, RenderOptions, Scene, Window};
+use rig::*;
 
 fn render_doc(doc: &Document, options: &RenderOptions) -> Frame {
     let scene = Scene::from_document(doc).expect("scene");
@@ -39,7 +40,7 @@ mod lights_land_where_they_should {
     use super::*;
 
     /// A floor seen from above, one soft spot light aimed at a point of it.
-    fn spot_on_floor(aim: Vec3) -> (Document, render::Camera) {
+    fn spot_on_floor(aim: Vec3) -> (Document, lightrig_render::Camera) {
         let mut key = fig02::key();
         key.params.placement = Placement::LookAt {
             from: aim + Vec3::new(0.5, 5.0, 0.3),
@@ -82,7 +83,7 @@ mod lights_land_where_they_should {
             objects: vec![floor],
             ..Document::default()
         };
-        let camera = render::Camera::new(&doc.camera, 64, 48).unwrap();
+        let camera = lightrig_render::Camera::new(&doc.camera, 64, 48).unwrap();
         (doc, camera)
     }
 
@@ -132,7 +133,7 @@ mod lights_land_where_they_should {
         let doc = fig02(64, 48, 1);
         let frame = render_doc(&doc, &opts(0));
         let key = layer(&frame, "key");
-        let camera = render::Camera::new(&doc.camera, 64, 48).unwrap();
+        let camera = lightrig_render::Camera::new(&doc.camera, 64, 48).unwrap();
         // The aim point (between the cylinder and the cube) projects into
         // the pool: the key is at full strength around it.
         let (ax, ay) = camera.project(Vec3::new(0.0, 0.6, -0.4)).unwrap();
@@ -147,7 +148,7 @@ mod lights_land_where_they_should {
     fn fills_light_the_floor_as_point_lights_with_inverse_square_falloff() {
         let doc = fig02(64, 48, 16);
         let frame = render_doc(&doc, &opts(0));
-        let camera = render::Camera::new(&doc.camera, 64, 48).unwrap();
+        let camera = lightrig_render::Camera::new(&doc.camera, 64, 48).unwrap();
         let mut checked = 0;
         for (name, from, k, color) in [
             (
@@ -299,7 +300,7 @@ mod aovs {
     fn perspective_depth_is_the_distance_from_the_eye() {
         let frame = render_doc(&fig02(32, 24, 1), &opts(0));
         let doc = fig02(32, 24, 1);
-        let camera = render::Camera::new(&doc.camera, 32, 24).unwrap();
+        let camera = lightrig_render::Camera::new(&doc.camera, 32, 24).unwrap();
         // The bottom row sees the floor (y = 0): the depth along the ray
         // through the sample lands on it (within the pixel's spread).
         for x in 0..32u32 {
@@ -531,8 +532,11 @@ mod determinism {
     #[test]
     fn absurd_thread_counts_are_errors() {
         let scene = Scene::from_document(&fig02(8, 8, 1)).unwrap();
-        let err = render(&scene, &opts(render::MAX_THREADS + 1)).unwrap_err();
-        assert!(matches!(err, render::RenderError::Threads { .. }), "{err}");
+        let err = render(&scene, &opts(lightrig_render::MAX_THREADS + 1)).unwrap_err();
+        assert!(
+            matches!(err, lightrig_render::RenderError::Threads { .. }),
+            "{err}"
+        );
     }
 
     #[test]
@@ -566,7 +570,10 @@ mod determinism {
                 },
             )
             .unwrap_err();
-            assert!(matches!(err, render::RenderError::Crop { .. }), "{err}");
+            assert!(
+                matches!(err, lightrig_render::RenderError::Crop { .. }),
+                "{err}"
+            );
         }
     }
 }
@@ -606,7 +613,7 @@ mod output {
             },
         )
         .unwrap();
-        render::write_exr(&frame, &path).unwrap();
+        lightrig_render::write_exr(&frame, &path).unwrap();
 
         let image = read_exr(&path);
         let layer = &image.layer_data;
@@ -685,9 +692,9 @@ mod output {
         let dir = tempfile::tempdir().unwrap();
         let scene = Scene::from_document(&fig02(40, 30, 2)).unwrap();
         let frame = render(&scene, &opts(0)).unwrap();
-        let read_back = |c: render::ExrCompression| {
+        let read_back = |c: lightrig_render::ExrCompression| {
             let path = dir.path().join(format!("{c:?}.exr"));
-            render::write_exr_with(&frame, &path, c).unwrap();
+            lightrig_render::write_exr_with(&frame, &path, c).unwrap();
             let image = read_exr(&path);
             let channels: Vec<(String, Vec<u32>)> = image
                 .layer_data
@@ -706,10 +713,13 @@ mod output {
             let size = std::fs::metadata(&path).unwrap().len();
             (channels, size)
         };
-        let (zip, zip_size) = read_back(render::ExrCompression::Zip);
+        let (zip, zip_size) = read_back(lightrig_render::ExrCompression::Zip);
         assert_eq!(zip.len(), 19);
-        let (none, none_size) = read_back(render::ExrCompression::Uncompressed);
-        for c in [render::ExrCompression::Rle, render::ExrCompression::Piz] {
+        let (none, none_size) = read_back(lightrig_render::ExrCompression::Uncompressed);
+        for c in [
+            lightrig_render::ExrCompression::Rle,
+            lightrig_render::ExrCompression::Piz,
+        ] {
             let (channels, size) = read_back(c);
             assert_eq!(channels, zip, "{c:?}");
             assert!(size < none_size, "{c:?}: {size} vs {none_size}");
@@ -737,13 +747,13 @@ mod output {
             },
         )
         .unwrap();
-        render::write_png(&frame, &path).unwrap();
+        lightrig_render::write_png(&frame, &path).unwrap();
         let png = image::open(&path).unwrap().to_rgb8();
         assert_eq!(png.dimensions(), (20, 12));
         let b = frame.beauty[3 * 20 + 7];
         let p = png.get_pixel(7, 3);
         for c in 0..3 {
-            assert_eq!(p[c], render::output::to_srgb8(b[c]));
+            assert_eq!(p[c], lightrig_render::output::to_srgb8(b[c]));
         }
     }
 
@@ -758,13 +768,16 @@ mod output {
         let blocked = dir.path().join("blocked.exr");
         std::fs::create_dir(&blocked).unwrap();
         std::fs::write(blocked.join("keep"), b"old").unwrap();
-        let err = render::write_exr(&frame, &blocked).unwrap_err();
-        assert!(matches!(err, render::RenderError::Output { .. }), "{err}");
+        let err = lightrig_render::write_exr(&frame, &blocked).unwrap_err();
+        assert!(
+            matches!(err, lightrig_render::RenderError::Output { .. }),
+            "{err}"
+        );
         assert!(err.to_string().contains("blocked.exr"), "{err}");
         assert_eq!(std::fs::read(blocked.join("keep")).unwrap(), b"old");
         // A folder that does not exist: an error, no panic.
         let missing = dir.path().join("no/such/dir/x.png");
-        assert!(render::write_png(&frame, &missing).is_err());
+        assert!(lightrig_render::write_png(&frame, &missing).is_err());
         // No temporary file is left behind.
         let names: Vec<_> = std::fs::read_dir(dir.path())
             .unwrap()
@@ -774,14 +787,14 @@ mod output {
         // A successful write replaces an earlier file.
         let ok = dir.path().join("ok.exr");
         std::fs::write(&ok, b"old").unwrap();
-        render::write_exr(&frame, &ok).unwrap();
+        lightrig_render::write_exr(&frame, &ok).unwrap();
         assert_ne!(std::fs::read(&ok).unwrap(), b"old");
     }
 }
 
 mod errors {
     use super::*;
-    use render::RenderError;
+    use lightrig_render::RenderError;
 
     fn err(change: impl Fn(&mut Document)) -> RenderError {
         let mut doc = fig02(32, 24, 1);
@@ -850,7 +863,7 @@ mod shipped_example {
     #[test]
     fn examples_fig02_rig_is_the_fig02_scene() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/fig02.rig");
-        let mut from_file = lightrig::rig::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let mut from_file = rig::load(&path).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(
             (from_file.render.width, from_file.render.height),
             (640, 480)

@@ -5,8 +5,8 @@
 
 use glam::{Mat4, Vec3};
 use lightrig::{Placement, Rays};
+use lightrig_render::mesh::{self, MeshError, MeshFile, MeshPart};
 use proptest::prelude::*;
-use render::mesh::{self, MeshError, MeshFile, MeshPart};
 use std::f32::consts::PI;
 use std::path::{Path, PathBuf};
 
@@ -891,8 +891,8 @@ fn load_dispatches_on_the_extension() {
 #[test]
 fn the_mesh_example_scene_places_both_files() {
     let rig = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/mesh.rig");
-    let doc = lightrig::rig::load(&rig).unwrap_or_else(|e| panic!("{e}"));
-    let scene = render::Scene::from_document(&doc).unwrap_or_else(|e| panic!("{e}"));
+    let doc = rig::load(&rig).unwrap_or_else(|e| panic!("{e}"));
+    let scene = lightrig_render::Scene::from_document(&doc).unwrap_or_else(|e| panic!("{e}"));
     let names: Vec<&str> = scene.objects().iter().map(|o| o.name.as_str()).collect();
     assert_eq!(names, ["floor", "stool", "gem"]);
     // The file's two lights plus the .glb's spot.

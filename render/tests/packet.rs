@@ -7,9 +7,9 @@
 mod common;
 
 use glam::Vec3;
-use lightrig::*;
-use render::scene::Hit;
-use render::{PacketRay, Scene, PACKET_SIZE};
+use lightrig_render::scene::Hit;
+use lightrig_render::{PacketRay, Scene, PACKET_SIZE};
+use rig::*;
 
 /// A small deterministic generator (xorshift64*), floats in [0, 1).
 struct Rng(u64);

@@ -2,16 +2,16 @@
 //! texel centre: perspective and parallel frames, a caster mask, depths.
 
 use glam::Vec3;
+use lightrig_render::shadow::{render_map, trace_map};
+use lightrig_render::Scene;
 use projector::{Frame, Projection};
-use render::shadow::{render_map, trace_map};
-use render::Scene;
 use std::path::Path;
 
-fn scene(name: &str) -> (lightrig::Document, Scene) {
+fn scene(name: &str) -> (rig::Document, Scene) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../examples")
         .join(name);
-    let mut doc = lightrig::rig::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let mut doc = rig::load(&path).unwrap_or_else(|e| panic!("{e}"));
     doc.fog = None;
     let scene = Scene::from_document(&doc).unwrap_or_else(|e| panic!("{e}"));
     (doc, scene)
@@ -99,7 +99,7 @@ fn parallel_maps_agree_with_traced_ones_and_see_behind_the_origin() {
 #[test]
 fn geometry_around_the_apex_is_clipped_before_projection() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/plates/door.rig");
-    let mut doc = lightrig::rig::load_frame(&path, 24.0).unwrap();
+    let mut doc = rig::load_frame(&path, 24.0).unwrap();
     doc.fog = None;
     let scene = Scene::from_document(&doc).unwrap();
     let hall = doc.lights.iter().find(|l| l.name == "hall").unwrap();

@@ -10,15 +10,15 @@
 //! because the raster only proposes triangles and the tracer's own
 //! ray/triangle test decides.
 
-use lightrig::{CameraProjection, Document, PixelFilter};
-use render::{render, Frame, RenderOptions, Scene, Visibility};
+use lightrig_render::{render, Frame, RenderOptions, Scene, Visibility};
+use rig::{CameraProjection, Document, PixelFilter};
 use std::path::Path;
 
 fn example(name: &str, width: u32, height: u32, spp: u32) -> Document {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../examples")
         .join(name);
-    let mut doc = lightrig::rig::load(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let mut doc = rig::load(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
     doc.render.width = width;
     doc.render.height = height;
     doc.render.spp = spp;
@@ -181,7 +181,7 @@ fn crops_see_the_same_pixels_as_the_full_frame() {
     let doc = example("fig02.rig", 100, 70, 2);
     let full = render_with(&doc, Visibility::Raster);
     let scene = Scene::from_document(&doc).expect("scene");
-    let crop = render::Window {
+    let crop = lightrig_render::Window {
         x0: 13,
         y0: 7,
         x1: 81,
@@ -223,8 +223,7 @@ fn the_scene_file_chooses_the_visibility() {
     let with = |extra: &str| {
         let include = "include = [\"base.rig\"]\n";
         let text = text.replacen(include, &format!("{include}{extra}"), 1);
-        let mut doc =
-            lightrig::rig::parse_str(&text, Some(&path)).unwrap_or_else(|e| panic!("{e}"));
+        let mut doc = rig::parse_str(&text, Some(&path)).unwrap_or_else(|e| panic!("{e}"));
         doc.render.width = 64;
         doc.render.height = 36;
         doc.render.spp = 1;

@@ -3,7 +3,7 @@
 //! issue 7.
 //!
 //! Each test loads the shipped `examples/figNN.rig` with
-//! [`lightrig::rig::load`], renders it small (64 × 48, one sample per pixel,
+//! [`rig::load`], renders it small (64 × 48, one sample per pixel,
 //! the box filter) and asserts what the figure demonstrates against the
 //! figure it is "the same as", or against a computation by hand from the
 //! paper's formulas, so that breaking the feature breaks the test. Tests
@@ -18,8 +18,9 @@
 //! not taken from the renderer.
 
 use glam::{Vec2, Vec3};
-use lightrig::{BlockerDesc, Document, Light, PixelFilter, Placement, ShadowMethod, ShapeParams};
+use lightrig::{BlockerDesc, Light, Placement, ShadowMethod, ShapeParams};
 use render::{Camera, Frame, RenderOptions, Scene};
+use rig::{Document, PixelFilter};
 use std::path::{Path, PathBuf};
 
 const W: u32 = 96;
@@ -38,7 +39,7 @@ fn example(name: &str) -> PathBuf {
 /// The shipped scene, at 96 × 72, one sample per pixel, box filter (fog as
 /// the file says).
 fn load(name: &str) -> Document {
-    let mut doc = lightrig::rig::load(&example(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let mut doc = rig::load(&example(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
     doc.render.width = W;
     doc.render.height = H;
     doc.render.spp = 1;

@@ -18,8 +18,9 @@
 //! DECISIONS.md), and the image's texels read here with the `image` crate.
 
 use glam::{Vec2, Vec3};
-use lightrig::{rig, Document, Rays, TextureKind};
+use lightrig::{Rays, TextureKind};
 use render::{Camera, Scene};
+use rig::{self, Document};
 use std::path::{Path, PathBuf};
 
 // --- helpers ---------------------------------------------------------------
@@ -533,11 +534,11 @@ fn shadow_directions(rays: Rays) -> [f32; 2] {
     shrink(&mut doc, 128, 96, 1);
     // Seen from above; the torus would throw a third shadow among them.
     doc.objects.retain(|o| o.name != "torus");
-    doc.camera = lightrig::CameraDesc {
+    doc.camera = rig::CameraDesc {
         from: Vec3::new(-1.0, 10.0, -0.3),
         to: Vec3::new(-1.0, 0.0, -0.3),
         up: Vec3::new(0.0, 0.0, -1.0),
-        projection: lightrig::CameraProjection::Orthographic { height: 5.0 },
+        projection: rig::CameraProjection::Orthographic { height: 5.0 },
     };
     light_desc(&mut doc, "key").params.rays = rays;
     let (scene, shadowed) = render_doc(&doc);
@@ -980,7 +981,7 @@ fn fig08_fog_has_a_flat_core_and_a_graded_edge_between_the_pyramids() {
     let desc = light_named(&doc, "key").clone();
     let shape = desc.params.shape.expect("a shaped key");
     let axes = Axes::of(&desc);
-    let lightrig::CameraProjection::Orthographic { height } = doc.camera.projection else {
+    let rig::CameraProjection::Orthographic { height } = doc.camera.projection else {
         panic!("Fig. 8's camera is orthographic");
     };
     let pixel = height / h as f32;

@@ -11,8 +11,10 @@
 //! its surface light plus its fog).
 #![allow(clippy::needless_range_loop)] // pixel loops index several layers in step
 
-use lightrig::{Document, PixelFilter, ShadowMethod, TextureKind};
+use lightrig::{ShadowMethod, TextureKind};
+
 use render::{Frame, RenderOptions, Scene};
+use rig::{Document, PixelFilter};
 use std::path::{Path, PathBuf};
 
 const PLATES: [&str; 7] = [
@@ -36,8 +38,8 @@ fn plate(name: &str) -> PathBuf {
 fn load_at(name: &str, frame: Option<f32>, w: u32, h: u32) -> Document {
     let path = plate(name);
     let mut doc = match frame {
-        Some(f) => lightrig::rig::load_frame(&path, f),
-        None => lightrig::rig::load(&path),
+        Some(f) => rig::load_frame(&path, f),
+        None => rig::load(&path),
     }
     .unwrap_or_else(|e| panic!("{name}: {e}"));
     doc.render.width = w;

@@ -2,7 +2,7 @@
 //! channels and invert, and a checker's edges land where the frame says.
 
 use super::*;
-use projector::{Blur, Channel, Cookie, TextureErrorKind};
+use lightrig_projector::{Blur, Channel, Cookie, TextureErrorKind};
 
 fn blur() -> impl Strategy<Value = Blur> {
     (0.0f32..2.0, -5.0f32..5.0, 0.0f32..2.0, 0.0f32..20.0)
@@ -223,7 +223,10 @@ fn a_cheated_frame_moves_the_pattern() {
     // pattern on the wall moves with it.
     let cheat = Frame::look_at(Vec3::new(1.5, 0.5, 0.0), Vec3::new(1.5, 0.5, -1.0), Vec3::Y)
         .unwrap()
-        .with_window(projector::Projection::Perspective, Vec2::new(0.8, 0.6))
+        .with_window(
+            lightrig_projector::Projection::Perspective,
+            Vec2::new(0.8, 0.6),
+        )
         .unwrap();
     let plain = checker();
     let cheated = checker().with_frame(cheat);

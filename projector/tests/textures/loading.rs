@@ -2,7 +2,9 @@
 //! shared cache, and bad files (errors naming the file, never panics).
 
 use super::*;
-use projector::{srgb_to_linear, Channel, ColorSpace, Cookie, ImageCache, TextureErrorKind};
+use lightrig_projector::{
+    srgb_to_linear, Channel, ColorSpace, Cookie, ImageCache, TextureErrorKind,
+};
 use std::path::{Path, PathBuf};
 
 fn write_gray8(dir: &Path, name: &str, w: u32, h: u32, v: u8) -> PathBuf {

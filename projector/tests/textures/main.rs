@@ -7,7 +7,7 @@ mod sampling;
 mod slides;
 
 use glam::{Vec2, Vec3};
-use projector::{Frame, MipImage, Projection, Wrap};
+use lightrig_projector::{Frame, MipImage, Projection, Wrap};
 use proptest::prelude::*;
 use std::sync::Arc;
 

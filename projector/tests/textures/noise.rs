@@ -2,7 +2,7 @@
 //! range with mean near 1, the controls do what they say.
 
 use super::*;
-use projector::{Noise, NoiseMode};
+use lightrig_projector::{Noise, NoiseMode};
 
 proptest! {
     #[test]

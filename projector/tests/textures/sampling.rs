@@ -3,7 +3,7 @@
 
 use super::*;
 use glam::Vec4;
-use projector::{Blur, Channel, Cookie, Texture};
+use lightrig_projector::{Blur, Channel, Cookie, Texture};
 
 proptest! {
     #[test]

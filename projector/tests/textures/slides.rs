@@ -2,7 +2,7 @@
 //! image appears unmirrored.
 
 use super::*;
-use projector::{Blur, Slide, TextureErrorKind};
+use lightrig_projector::{Blur, Slide, TextureErrorKind};
 
 fn rgb(w: usize, h: usize, f: impl Fn(usize, usize) -> [f32; 3]) -> Arc<MipImage> {
     let mut data = Vec::with_capacity(w * h * 3);

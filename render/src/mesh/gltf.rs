@@ -413,7 +413,7 @@ fn light_name(name: Option<&str>, index: usize) -> String {
     match name {
         Some(name) if !name.is_empty() => {
             let name = name.replace('.', "_");
-            if lightrig::rig::RESERVED_NAMES.contains(&name.as_str()) {
+            if rig::RESERVED_NAMES.contains(&name.as_str()) {
                 format!("gltf_{name}")
             } else {
                 name

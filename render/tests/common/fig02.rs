@@ -9,6 +9,7 @@
 
 use glam::Vec3;
 use lightrig::*;
+use rig::*;
 use std::f32::consts::PI;
 
 pub fn light(name: &str, from: Vec3, to: Vec3, intensity: f32, color: Vec3) -> LightDesc {

@@ -7,8 +7,8 @@ use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
 use super::super::reader::{Bounds, TableReader};
 use super::{default_up, error_at_first, parallel};
-use crate::params::{FrameDesc, Placement, Projection};
 use glam::{Mat4, Vec2, Vec3};
+use lightrig::{FrameDesc, Placement, Projection};
 
 /// The keys of a frame of its own; any one of them gives the table a
 /// frame (`FrameDesc`), none leaves it to its light.

@@ -2,8 +2,9 @@
 //! with its position, includes, and no panics on mangled input.
 
 use glam::{Mat4, Vec2, Vec3};
-use lightrig::rig::{self, Error, ErrorKind};
 use lightrig::*;
+use lightrig_rig::*;
+use lightrig_rig::{self as rig, Error, ErrorKind};
 use std::path::{Path, PathBuf};
 
 fn parse(text: &str) -> Document {

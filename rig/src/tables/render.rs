@@ -6,7 +6,7 @@ use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
 use super::super::reader::{Arity, Bounds, TableReader, TableSpec, Val};
 use crate::anim::{FrameRange, MAX_FRAME};
-use crate::params::{PixelFilter, RenderSettings, Visibility};
+use crate::document::{PixelFilter, RenderSettings, Visibility};
 
 /// Why `[render]` values cannot be keyed (the help of that error).
 pub(crate) const CONSTANT: &str =

@@ -3,9 +3,10 @@
 //! file names, and the errors of keys.
 
 use glam::{Vec2, Vec3};
-use lightrig::anim::FrameRange;
-use lightrig::rig::{self, Error, ErrorKind, Sequence};
 use lightrig::*;
+use lightrig_rig::anim::FrameRange;
+use lightrig_rig::*;
+use lightrig_rig::{self as rig, Error, ErrorKind, Sequence};
 use std::path::PathBuf;
 
 fn at(text: &str, frame: f32) -> Document {

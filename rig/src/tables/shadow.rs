@@ -7,8 +7,8 @@ use super::super::node::{Node, NodeKind};
 use super::super::reader::{Arity, Bounds, TableReader, TableSpec};
 use super::frame::{frame_supersedes, read_frame};
 use super::read_path;
-use crate::params::{ShadowDesc, ShadowMethod};
 use glam::Vec3;
+use lightrig::{ShadowDesc, ShadowMethod};
 
 /// Keys only a shadow map has.
 const MAP_KEYS: [&str; 5] = ["resolution", "blur", "slope_bias", "file", "save"];

@@ -4,8 +4,8 @@ use super::super::error::{Error, ErrorKind};
 use super::super::node::Node;
 use super::super::reader::{Arity, Bounds, TableReader, TableSpec};
 use super::{parallel, read_edges, EDGE_CURVES};
-use crate::params::{BlockerDesc, BlockerParams, BlockerSource};
 use glam::Vec3;
+use lightrig::{BlockerDesc, BlockerParams, BlockerSource};
 
 pub(crate) const SPEC: TableSpec = TableSpec {
     name: "blocker",

@@ -4,7 +4,7 @@
 use super::super::error::{Error, ErrorKind};
 use super::super::node::Node;
 use super::super::reader::{closest, Arity, Bounds, TableReader, TableSpec, Val};
-use crate::params::{Geometry, MaterialDesc, ObjectDesc, ObjectTransform, Primitive};
+use crate::document::{Geometry, MaterialDesc, ObjectDesc, ObjectTransform, Primitive};
 use glam::Vec3;
 
 /// The size keys of the primitives.

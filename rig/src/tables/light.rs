@@ -7,10 +7,9 @@ use super::super::node::{Node, NodeKind};
 use super::super::reader::{closest, Arity, Bounds, TableReader, TableSpec};
 use super::frame::read_placement;
 use super::{error_at_first, read_edges, EDGE_CURVES};
-use crate::params::{
-    CutParams, Document, EdgeCurve, LightDesc, LightParams, Rays, ShapeParams, SideEdges,
-};
+use crate::document::Document;
 use glam::Vec2;
+use lightrig::{CutParams, EdgeCurve, LightDesc, LightParams, Rays, ShapeParams, SideEdges};
 
 /// Names a light may not have: the EXR layers of the output
 /// (case-sensitive, exact).

@@ -4,7 +4,7 @@ use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
 use super::super::reader::{Arity, Bounds, TableReader, TableSpec};
 use super::{default_up, error_at_first, parallel};
-use crate::params::{CameraDesc, CameraProjection};
+use crate::document::{CameraDesc, CameraProjection};
 
 pub(crate) const SPEC: TableSpec = TableSpec {
     name: "camera",

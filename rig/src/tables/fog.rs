@@ -5,7 +5,7 @@
 use super::super::error::Error;
 use super::super::node::{Node, NodeKind};
 use super::super::reader::{Arity, Bounds, TableReader, TableSpec};
-use crate::params::{FogDesc, FogPhase};
+use crate::document::{FogDesc, FogPhase};
 
 pub(crate) const SPEC: TableSpec = TableSpec {
     name: "fog",

@@ -1,7 +1,10 @@
-//! The `.rig` scene format: a TOML file of `[render]`, `[camera]`, `[fog]`,
-//! `[[light]]`, `[[blocker]]`, `[[shadow]]`, `[[texture]]`, `[[object]]`
-//! and `[[material]]` tables, read into a validated [`Document`] (`docs/rig-format.md` lists every key with
-//! its unit, range and default).
+//! The `.rig` scene document of lightrig: a TOML file of `[render]`,
+//! `[camera]`, `[fog]`, `[[light]]`, `[[blocker]]`, `[[shadow]]`,
+//! `[[texture]]`, `[[object]]` and `[[material]]` tables, read into a
+//! validated [`Document`] whose lights are the `lightrig` crate's
+//! [`lightrig::LightDesc`]s (Barzel 1997, section 2: every control of the
+//! paper's light is a key). `docs/rig-format.md` lists every key with its
+//! unit, range and default.
 //!
 //! The reader is strict on purpose, because a lighting artist's typo should
 //! not silently become a default: every key it does not know is an error
@@ -16,7 +19,7 @@
 //!
 //! Values are taken from `toml`'s span-preserving tree one key at a time by
 //! a small table reader that records which keys it used; each kind of
-//! table has its own reader module (`rig/tables/`), so a new table or key
+//! table has its own reader module (`src/tables/`), so a new table or key
 //! is a few lines.
 //!
 //! # Conventions
@@ -55,7 +58,7 @@
 //!
 //! # Example
 //! ```
-//! let doc = lightrig::rig::parse_str(
+//! let doc = lightrig_rig::parse_str(
 //!     r#"
 //!     [[light]]
 //!     name = "key"
@@ -69,25 +72,28 @@
 //! let shape = doc.lights[0].params.shape.unwrap();
 //! assert!((shape.width - 30f32.to_radians().tan()).abs() < 1e-6);
 //!
-//! let err = lightrig::rig::parse_str("[[light]]\nname = \"key\"\nwidht = 0.3\n", None)
+//! let err = lightrig_rig::parse_str("[[light]]\nname = \"key\"\nwidht = 0.3\n", None)
 //!     .unwrap_err();
-//! assert_eq!(err.kind(), lightrig::rig::ErrorKind::UnknownKey);
+//! assert_eq!(err.kind(), lightrig_rig::ErrorKind::UnknownKey);
 //! assert_eq!((err.line(), err.column()), (Some(3), Some(1)));
 //! assert_eq!(err.help(), Some("did you mean `width`?"));
-//! # Ok::<(), lightrig::rig::Error>(())
+//! # Ok::<(), lightrig_rig::Error>(())
 //! ```
 
+pub mod anim;
+pub mod document;
 mod error;
 mod load;
 mod node;
 mod reader;
+pub mod select;
 mod tables;
 
+pub use anim::FrameRange;
+pub use document::*;
 pub use error::{Error, ErrorKind};
 pub use tables::light::RESERVED_NAMES;
 
-use crate::anim::FrameRange;
-use crate::params::{Document, RenderSettings};
 use load::{read_text, Loader};
 use reader::{TableReader, Time};
 use std::fmt;

@@ -2,7 +2,7 @@
 //!
 //! "All parameters can of course be animated" (Barzel 1997, section 2). A
 //! `.rig` file may give any numeric or vector parameter as a list of keys
-//! instead of a constant (see [`crate::rig`] and `docs/rig-format.md`,
+//! instead of a constant (see [`crate`] and `docs/rig-format.md`,
 //! "Animation"); the reader evaluates each curve at the frame it reads, so a
 //! [`crate::Document`] always holds plain values of one frame, and every
 //! frame is independent of the others.
@@ -16,7 +16,7 @@
 //! - [`frame_path`]: `rain.####.png` at frame 7 is `rain.0007.png`.
 //!
 //! ```
-//! use lightrig::anim::{Curve, FrameRange, Interpolation, Key};
+//! use lightrig_rig::anim::{Curve, FrameRange, Interpolation, Key};
 //! let c = Curve::new(
 //!     vec![Key::new(1.0, [0.0]), Key::new(25.0, [2.0])],
 //!     Interpolation::Linear,
@@ -617,7 +617,7 @@ impl ExactSizeIterator for FrameIter {}
 /// UTF-8 is returned unchanged.
 ///
 /// ```
-/// use lightrig::anim::frame_path;
+/// use lightrig_rig::anim::frame_path;
 /// use std::path::Path;
 /// assert_eq!(frame_path(Path::new("rain.####.png"), 7), Path::new("rain.0007.png"));
 /// assert_eq!(frame_path(Path::new("map.%03d.exr"), 42), Path::new("map.042.exr"));

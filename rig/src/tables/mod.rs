@@ -15,8 +15,8 @@ pub(crate) mod texture;
 
 use super::error::{Error, ErrorKind};
 use super::reader::{Bounds, TableReader};
-use crate::params::{EdgeCurve, SideEdges};
 use glam::Vec3;
+use lightrig::{EdgeCurve, SideEdges};
 use std::path::{Path, PathBuf};
 
 /// The edge curves as spelled in files.

@@ -7,7 +7,8 @@
 //! shell-style (`*`, `?`, `[abc]`, via the `glob` crate's `Pattern`); a
 //! string that is not a valid glob is compared literally.
 
-use crate::params::{LightDesc, ObjectDesc};
+use crate::document::ObjectDesc;
+use lightrig::LightDesc;
 
 /// Whether `name` matches the shell-style glob `pattern` (`*`, `?`,
 /// `[...]`); an invalid pattern matches only itself, literally.

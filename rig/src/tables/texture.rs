@@ -6,8 +6,8 @@ use super::super::node::{Node, NodeKind};
 use super::super::reader::{Arity, Bounds, TableReader, TableSpec, Val};
 use super::frame::{frame_supersedes, read_frame};
 use super::read_path;
-use crate::params::{Channel, ColorSpace, NoiseMode, TextureDesc, TextureKind, Wrap};
 use glam::Vec2;
+use lightrig::{Channel, ColorSpace, NoiseMode, TextureDesc, TextureKind, Wrap};
 
 /// The keys that belong to some kinds only (every other key is common).
 const KIND_KEYS: [&str; 9] = [

@@ -4,7 +4,7 @@
 // Components are compared across several arrays by index.
 #![allow(clippy::needless_range_loop)]
 
-use lightrig::anim::{
+use lightrig_rig::anim::{
     frame_path, has_frame_pattern, Curve, CurveError, FrameRange, Interpolation, Key, MAX_FRAME,
 };
 use proptest::prelude::*;

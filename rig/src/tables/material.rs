@@ -2,7 +2,7 @@
 
 use super::super::error::Error;
 use super::super::reader::{supersedes_nothing, Arity, Bounds, TableReader, TableSpec};
-use crate::params::MaterialDesc;
+use crate::document::MaterialDesc;
 
 pub(crate) const SPEC: TableSpec = TableSpec {
     name: "material",

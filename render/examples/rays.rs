@@ -296,7 +296,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 fn packet_rays(a: &Args, rays: &[(Vec3, Vec3)]) -> (Vec<lightrig_render::PacketRay>, Vec<usize>) {
     let (bw, bh) = a.block;
     assert!(
-        a.width % bw == 0 && a.height % bh == 0,
+        a.width.is_multiple_of(bw) && a.height.is_multiple_of(bh),
         "--res must be a multiple of --block"
     );
     let mut out = Vec::with_capacity(rays.len());

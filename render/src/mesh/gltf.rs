@@ -577,7 +577,7 @@ fn assemble(mode: Mode, indices: &[u32]) -> Result<Vec<[u32; 3]>, String> {
     let n = indices.len();
     Ok(match mode {
         Mode::Triangles => {
-            if n % 3 != 0 {
+            if !n.is_multiple_of(3) {
                 return Err(format!("{n} indices for TRIANGLES is not a multiple of 3"));
             }
             indices

@@ -7,6 +7,7 @@
 use crate::anim::FrameRange;
 use glam::{Mat4, Vec3};
 use lightrig::{BlockerDesc, LightDesc, ShadowDesc, TextureDesc};
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 /// Orthographic or perspective camera projection.
@@ -247,6 +248,55 @@ pub struct MaterialDesc {
     /// The color emitted per unit of incident ultraviolet (a fluorescent
     /// surface, section 2.7). Default black (not fluorescent).
     pub fluorescence: Vec3,
+    /// How the material reacts to lights by their `id` (section 2.7's
+    /// "surfaces can react differently to specific lights"). Default: the
+    /// same to every light.
+    pub light_response: LightResponse,
+}
+
+/// A material's reaction to specific lights, by the light's `id`
+/// ([`lightrig::LightParams::id`]): the `[[material]]` keys `light_gain`,
+/// `light_tint` and `only_light_ids`.
+///
+/// A light's whole share of the surface's color (ambient, diffuse,
+/// specular and fluorescent glow) is multiplied by
+/// [`LightResponse::factor`] of its id, so the light's layer of the output
+/// is scaled and the layers still sum to the beauty. Fog is not a surface
+/// and is not affected. Ids that no light has are allowed (a material
+/// library may name lights a shot does not have).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LightResponse {
+    /// Per light id, a gain >= 0 on that light's share. Ids not listed: 1.
+    pub gain: BTreeMap<i64, f32>,
+    /// Per light id, a tint (linear RGB, each >= 0) on that light's share.
+    /// Ids not listed: white.
+    pub tint: BTreeMap<i64, Vec3>,
+    /// `Some(ids)`: the material responds only to lights whose id is in
+    /// the list (the others' shares are zero); `None`: to every light.
+    /// No id twice; every id with a gain or tint is in the list.
+    pub only: Option<Vec<i64>>,
+}
+
+impl LightResponse {
+    /// Whether this is the default response (every light, unscaled): then
+    /// [`LightResponse::factor`] is 1 for every id.
+    #[must_use]
+    pub fn is_identity(&self) -> bool {
+        self.gain.is_empty() && self.tint.is_empty() && self.only.is_none()
+    }
+
+    /// The factor (linear RGB, each >= 0) on the share of a light with id
+    /// `id`: 0 when [`LightResponse::only`] leaves it out, else its gain
+    /// times its tint (1 and white when not listed).
+    #[must_use]
+    pub fn factor(&self, id: i64) -> Vec3 {
+        if self.only.as_ref().is_some_and(|ids| !ids.contains(&id)) {
+            return Vec3::ZERO;
+        }
+        let gain = self.gain.get(&id).copied().unwrap_or(1.0);
+        let tint = self.tint.get(&id).copied().unwrap_or(Vec3::ONE);
+        gain * tint
+    }
 }
 
 impl Default for MaterialDesc {
@@ -260,6 +310,7 @@ impl Default for MaterialDesc {
             roughness: 0.1,
             specular_color: Vec3::ONE,
             fluorescence: Vec3::ZERO,
+            light_response: LightResponse::default(),
         }
     }
 }

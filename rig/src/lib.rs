@@ -51,10 +51,17 @@
 //! ([`load_frame`], [`parse_str_frame`], [`Sequence::document`]; [`load`]
 //! and [`parse_str`] read the first frame of `[render] frames`, or frame
 //! 1), and every check then applies to that frame's value, its errors
-//! saying "at frame N" and pointing at the key. Integers, words, strings,
-//! `transform` matrices and `[render]` cannot be keyed. A texture's or
-//! shadow map's file name may carry a frame number (`rain.####.png`,
+//! saying "at frame N" and pointing at the key. A `transform` matrix may
+//! be keyed too: each key is decomposed into translation, rotation and
+//! scale (no shear), interpolated as vectors and by slerp. Integers,
+//! words, strings and `[render]` cannot be keyed. A texture's or shadow
+//! map's file name may carry a frame number (`rain.####.png`,
 //! [`crate::anim::frame_path`]). Each frame is read independently.
+//!
+//! # Light ids
+//! A light's `id` is what materials react to (section 2.7): a
+//! `[[material]]`'s `light_gain`, `light_tint` and `only_light_ids` become
+//! its [`LightResponse`], the factor on each light's share by id.
 //!
 //! # Example
 //! ```
@@ -71,6 +78,22 @@
 //! )?;
 //! let shape = doc.lights[0].params.shape.unwrap();
 //! assert!((shape.width - 30f32.to_radians().tan()).abs() < 1e-6);
+//!
+//! // A material that takes half of the lights with `id = 2`, and none of
+//! // the lights whose id is not 1 or 2.
+//! let doc = lightrig_rig::parse_str(
+//!     r#"
+//!     [[material]]
+//!     name = "shirt"
+//!     light_gain = { 2 = 0.5 }
+//!     only_light_ids = [1, 2]
+//!     "#,
+//!     None,
+//! )?;
+//! let response = &doc.materials[0].light_response;
+//! assert_eq!(response.factor(2), glam::Vec3::splat(0.5));
+//! assert_eq!(response.factor(1), glam::Vec3::ONE);
+//! assert_eq!(response.factor(0), glam::Vec3::ZERO);
 //!
 //! let err = lightrig_rig::parse_str("[[light]]\nname = \"key\"\nwidht = 0.3\n", None)
 //!     .unwrap_err();

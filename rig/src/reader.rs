@@ -192,6 +192,19 @@ fn show_number(x: f64) -> String {
     }
 }
 
+/// The keys of a value that the reader does not interpolate itself
+/// ([`Val::keyed`]).
+#[derive(Clone, Debug)]
+pub(crate) struct Keyed<T> {
+    /// The frame being read.
+    pub frame: f32,
+    /// How the keys are to be interpolated.
+    pub interpolation: Interpolation,
+    /// `(frame, value)`, frames finite and strictly increasing; at least
+    /// one.
+    pub keys: Vec<(f32, T)>,
+}
+
 /// The frame values are read at, or why they must be constants.
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum Time {
@@ -461,6 +474,48 @@ impl<'a> Val<'a> {
     /// (linear) or `{ keys = [[frame, value], ...], interpolation = "..." }`,
     /// each value a constant written as `form`, frames strictly increasing.
     fn curve<const N: usize>(&self, form: Form) -> Result<Curve<N>, Error> {
+        let scalar_help = matches!(form, Form::Scalar).then_some(
+            "a number is a constant (`intensity = 1.5`) or keys \
+             (`intensity = [[1, 0.0], [24, 1.5]]`)",
+        );
+        let (keys, interpolation) =
+            self.key_list(scalar_help, |v| v.constant::<N>(form, Bounds::ANY))?;
+        let keys = keys.into_iter().map(|(f, v)| Key::new(f, v)).collect();
+        // The keys were checked by `key_list`, so this does not fail.
+        Curve::new(keys, interpolation)
+            .map_err(|e| self.raw_error(ErrorKind::InvalidValue, e.to_string()))
+    }
+
+    /// Keys of a value that is not a number or vector (a `transform`
+    /// matrix), written as a curve is (`[[frame, value], ...]` or a curve
+    /// table), each value a constant read by `read`; the caller
+    /// interpolates them at [`Keyed::frame`]. An error where the table's
+    /// values must be constants.
+    pub fn keyed<T>(
+        &self,
+        read: impl FnMut(&Val<'a>) -> Result<T, Error>,
+    ) -> Result<Keyed<T>, Error> {
+        let frame = match self.time {
+            Time::At(frame) => frame,
+            Time::Constant(why) => return Err(self.not_animatable(why)),
+        };
+        let (keys, interpolation) = self.key_list(None, read)?;
+        Ok(Keyed {
+            frame,
+            interpolation,
+            keys,
+        })
+    }
+
+    /// The keys of a curve, `(frame, value)` with each value read by
+    /// `read` (at the key's value), frames finite and strictly increasing,
+    /// and the interpolation. `help` is added to the error for an item
+    /// that is not a `[frame, value]` pair.
+    fn key_list<T>(
+        &self,
+        help: Option<&str>,
+        mut read: impl FnMut(&Val<'a>) -> Result<T, Error>,
+    ) -> Result<(Vec<(f32, T)>, Interpolation), Error> {
         let (list, interpolation) = match &self.node.kind {
             NodeKind::Table(entries) => self.curve_table(entries)?,
             _ => (self.clone(), Interpolation::default()),
@@ -474,7 +529,7 @@ impl<'a> Val<'a> {
                 "expected keys [[frame, value], ...], got an empty array",
             ));
         }
-        let mut keys: Vec<Key<N>> = Vec::with_capacity(items.len());
+        let mut keys: Vec<(f32, T)> = Vec::with_capacity(items.len());
         for (i, item) in items.iter().enumerate() {
             let k = list.child(i, item);
             let pair = match &item.kind {
@@ -490,26 +545,23 @@ impl<'a> Val<'a> {
                         ErrorKind::WrongType,
                         format!("expected a key [frame, value], got {}", other.type_name()),
                     );
-                    return Err(match form {
-                        Form::Scalar => e.with_help(
-                            "a number is a constant (`intensity = 1.5`) or keys \
-                             (`intensity = [[1, 0.0], [24, 1.5]]`)",
-                        ),
-                        _ => e,
+                    return Err(match help {
+                        Some(help) => e.with_help(help),
+                        None => e,
                     });
                 }
             };
             let f = k.child(0, &pair[0]);
             let frame = f.scalar(Bounds::ANY)?;
-            let value = k.child(1, &pair[1]).constant::<N>(form, Bounds::ANY)?;
-            if let Some(previous) = keys.last() {
-                if frame == previous.frame {
+            let value = read(&k.child(1, &pair[1]))?;
+            if let Some(&(previous, _)) = keys.last() {
+                if frame == previous {
                     return Err(f.raw_error(
                         ErrorKind::InvalidValue,
                         format!("frame {} is keyed twice", show_frame(frame)),
                     ));
                 }
-                if frame < previous.frame {
+                if frame < previous {
                     return Err(f
                         .raw_error(
                             ErrorKind::InvalidValue,
@@ -517,17 +569,15 @@ impl<'a> Val<'a> {
                                 "keys must be in increasing frame order: frame {} comes after \
                                  frame {}",
                                 show_frame(frame),
-                                show_frame(previous.frame)
+                                show_frame(previous)
                             ),
                         )
                         .with_help("sort the keys by frame"));
                 }
             }
-            keys.push(Key::new(frame, value));
+            keys.push((frame, value));
         }
-        // The keys were checked above, so this does not fail.
-        Curve::new(keys, interpolation)
-            .map_err(|e| self.raw_error(ErrorKind::InvalidValue, e.to_string()))
+        Ok((keys, interpolation))
     }
 
     /// The `keys` and `interpolation` of a curve table.
@@ -705,6 +755,105 @@ impl<'a> Val<'a> {
     pub fn scalar_or_vec2(&self, bounds: Bounds) -> Result<Vec2, Error> {
         let form = Form::ScalarOrVector("2 numbers [x, y]");
         Ok(Vec2::from_array(self.numbers::<2>(form, bounds)?))
+    }
+
+    /// A table keyed by light id, `{ 2 = 0.5, -1 = 2 }` (or a sub-table
+    /// under the table): each id with its value, which keeps the frame
+    /// being read (so a value may be keyed) and names the id in errors
+    /// (`light_gain.2`). Ids are whole numbers (TOML keys, so `02` is 2);
+    /// none twice. `example` is a valid value for messages.
+    pub fn id_table(&self, example: &str) -> Result<Vec<(i64, Val<'a>)>, Error> {
+        let NodeKind::Table(entries) = &self.node.kind else {
+            let e = self.raw_error(
+                ErrorKind::WrongType,
+                format!(
+                    "expected a table of light ids, e.g. `{example}`, got {}",
+                    self.node.kind.type_name()
+                ),
+            );
+            return Err(if self.is_animated() {
+                e.with_help(
+                    "key each light id's value on its own, e.g. `{ 2 = [[1, 0.0], [24, 1.0]] }`",
+                )
+            } else {
+                e
+            });
+        };
+        let mut out: Vec<(i64, Val<'a>)> = Vec::with_capacity(entries.len());
+        for (key, node) in entries {
+            let v = Val {
+                sources: self.sources,
+                node,
+                file: self.file,
+                path: format!("{}.{}", self.path, key.name),
+                key_span: key.span.clone(),
+                time: self.time,
+            };
+            let Ok(id) = key.name.trim().parse::<i64>() else {
+                return Err(v
+                    .key_error(
+                        ErrorKind::InvalidValue,
+                        format!(
+                            "`{}` is not a light id: the keys here are the `id`s of lights \
+                             (whole numbers)",
+                            key.name
+                        ),
+                    )
+                    .with_help(format!(
+                        "give the light an `id` in its [[light]] table and write it here, e.g. \
+                         `{example}`"
+                    )));
+            };
+            // `2.5 = x` is TOML for the dotted key 2 → 5: a table that is
+            // not a curve.
+            if let NodeKind::Table(inner) = &node.kind {
+                let curve = inner
+                    .iter()
+                    .any(|(k, _)| k.name == "keys" || k.name == "interpolation");
+                if let (false, Some((k, _))) = (curve, inner.first()) {
+                    return Err(v.key_error(
+                        ErrorKind::InvalidValue,
+                        format!(
+                            "`{}.{}` is not a light id: light ids are whole numbers",
+                            key.name, k.name
+                        ),
+                    ));
+                }
+            }
+            if out.iter().any(|(other, _)| *other == id) {
+                return Err(v.key_error(
+                    ErrorKind::DuplicateName,
+                    format!("light id {id} is listed twice"),
+                ));
+            }
+            out.push((id, v));
+        }
+        Ok(out)
+    }
+
+    /// One integer or an array of integers, each in `lo..=hi` and constant,
+    /// with its value (for errors); `what` names one ("a light id").
+    pub fn ints(&self, lo: i64, hi: i64, what: &str) -> Result<Vec<(i64, Val<'a>)>, Error> {
+        let items = match &self.node.kind {
+            NodeKind::Int(_) => return Ok(vec![(self.int(lo, hi)?, self.clone())]),
+            NodeKind::Array(items) => self.elements(items),
+            _ => return Err(self.wrong_type(&format!("{what} (an integer) or an array of them"))),
+        };
+        items
+            .into_iter()
+            .map(|v| match &v.node.kind {
+                NodeKind::Int(_) => Ok((v.int(lo, hi)?, v)),
+                other => Err(v
+                    .raw_error(
+                        ErrorKind::WrongType,
+                        format!("expected {what} (an integer), got {}", other.type_name()),
+                    )
+                    .with_help_opt(
+                        matches!(other, NodeKind::Array(_) | NodeKind::Table(_))
+                            .then(|| "a list of integers cannot be animated".to_owned()),
+                    )),
+            })
+            .collect()
     }
 
     /// A string, or an array of strings: each with its value (for errors).

@@ -668,21 +668,8 @@ mod errors {
     }
 
     #[test]
-    fn transforms_and_words_cannot_be_animated() {
-        let m = "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]";
-        let e = fail_at(&light(&format!("transform = [[1, {m}], [9, {m}]]")), 1.0);
-        check(
-            &e,
-            ErrorKind::WrongType,
-            3,
-            13,
-            "[[light]] \"key\" → transform",
-            "expected a constant, got keys",
-        );
-        assert!(
-            e.help().unwrap().contains("animate `from`, `to` and `up`"),
-            "{e}"
-        );
+    fn words_cannot_be_animated() {
+        // (A keyed `transform` is read: tests/light_model_keys.rs.)
         let e = fail_at(&light("shape = [[1, \"none\"]]"), 1.0);
         check(
             &e,

@@ -6,8 +6,9 @@
 use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
 use super::super::reader::{Bounds, TableReader};
+use super::transform::read_transform;
 use super::{default_up, error_at_first, parallel};
-use glam::{Mat4, Vec2, Vec3};
+use glam::{Vec2, Vec3};
 use lightrig::{FrameDesc, Placement, Projection};
 
 /// The keys of a frame of its own; any one of them gives the table a
@@ -40,17 +41,12 @@ pub(crate) fn frame_supersedes(key: &str, value: &Node) -> &'static [&'static st
 
 /// `from`/`to`/`up` (defaults: the origin, straight down, +Y or −Z for a
 /// vertical axis) or `transform` (4 rows, row-major `world_from_local`,
-/// affine and invertible). `what` names the thing placed in the conflict
+/// affine and invertible; or keys of such matrices without shear, see
+/// [`super::transform`]). `what` names the thing placed in the conflict
 /// message ("a light").
 pub(crate) fn read_placement(r: &mut TableReader<'_>, what: &str) -> Result<Placement, Error> {
     let look_at = ["from", "to", "up"];
     if let Some(t) = r.take("transform") {
-        if t.is_animated() {
-            return Err(t.not_animatable(
-                "a `transform` matrix cannot be animated (its entries would not interpolate \
-                 to a rotation); animate `from`, `to` and `up` instead",
-            ));
-        }
         if let Some(k) = look_at.iter().find(|k| r.has(k)) {
             return Err(r.conflict(
                 "transform",
@@ -58,38 +54,7 @@ pub(crate) fn read_placement(r: &mut TableReader<'_>, what: &str) -> Result<Plac
                 &format!("{what} is placed by `from`/`to`/`up` or by `transform`, not both"),
             ));
         }
-        let rows = t.array(4, "4 rows of 4 numbers (world_from_light, row-major)")?;
-        let mut m = [[0f32; 4]; 4];
-        for (row, v) in m.iter_mut().zip(&rows) {
-            for (x, e) in row.iter_mut().zip(v.array(4, "4 numbers")?) {
-                *x = e.f32(Bounds::ANY)?;
-            }
-        }
-        if m[3] != [0.0, 0.0, 0.0, 1.0] {
-            return Err(rows[3].error(
-                ErrorKind::InvalidValue,
-                "the last row must be [0, 0, 0, 1] (an affine transform)",
-            ));
-        }
-        // The file is row-major; glam's arrays are columns.
-        let world_from_light = Mat4::from_cols_array_2d(&m).transpose();
-        let columns = [
-            world_from_light.x_axis.truncate(),
-            world_from_light.y_axis.truncate(),
-            world_from_light.z_axis.truncate(),
-        ];
-        let scale: f32 = columns.iter().map(|c| c.length()).product();
-        let det = world_from_light.determinant();
-        // |det| relative to the column lengths: 1 for a rotation, 0 when
-        // the columns are dependent, whatever the overall scale.
-        let invertible = scale > 0.0 && (det / scale).abs() > 1e-6;
-        if !invertible {
-            return Err(t.error(
-                ErrorKind::Degenerate,
-                "the transform is singular (not invertible)",
-            ));
-        }
-        return Ok(Placement::Matrix(world_from_light));
+        return Ok(Placement::Matrix(read_transform(&t)?));
     }
     let from = r.vec3("from", Bounds::ANY)?.unwrap_or(Vec3::ZERO);
     let to = r.vec3("to", Bounds::ANY)?.unwrap_or(from - Vec3::Y);

@@ -6,10 +6,10 @@ use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
 use super::super::reader::{closest, Arity, Bounds, TableReader, TableSpec};
 use super::frame::read_placement;
-use super::{error_at_first, read_edges, EDGE_CURVES};
+use super::{error_at_first, read_edges, read_side_edges, EDGE_CURVES, LAMP_EDGE_KEYS};
 use crate::document::Document;
 use glam::Vec2;
-use lightrig::{CutParams, EdgeCurve, LightDesc, LightParams, Rays, ShapeParams, SideEdges};
+use lightrig::{CutParams, EdgeCurve, LightDesc, LightParams, Rays, ShapeParams};
 
 /// Names a light may not have: the EXR layers of the output
 /// (case-sensitive, exact).
@@ -28,7 +28,7 @@ pub const RESERVED_NAMES: [&str; 10] = [
 
 /// Keys that describe the shape; an error on a light with
 /// `shape = "none"`.
-const SHAPE_KEYS: [&str; 15] = [
+const SHAPE_KEYS: [&str; 19] = [
     "width",
     "height",
     "angle",
@@ -44,6 +44,10 @@ const SHAPE_KEYS: [&str; 15] = [
     "lamp_height",
     "lamp_width_edge",
     "lamp_height_edge",
+    "lamp_left_edge",
+    "lamp_right_edge",
+    "lamp_top_edge",
+    "lamp_bottom_edge",
 ];
 
 pub(crate) const SPEC: TableSpec = TableSpec {
@@ -73,6 +77,10 @@ pub(crate) const SPEC: TableSpec = TableSpec {
         "lamp_height",
         "lamp_width_edge",
         "lamp_height_edge",
+        "lamp_left_edge",
+        "lamp_right_edge",
+        "lamp_top_edge",
+        "lamp_bottom_edge",
         "cuton",
         "cuton_edge",
         "cutoff",
@@ -261,8 +269,7 @@ fn read_shape(r: &mut TableReader<'_>, edge_curve: EdgeCurve) -> Result<ShapePar
         .unwrap_or(Vec2::ZERO);
     let lamp_width = r.f32_or("lamp_width", n, d.lamp_width)?;
     let lamp_height = r.f32_or("lamp_height", n, d.lamp_height)?;
-    let lamp_width_edge = r.f32_or("lamp_width_edge", n, 0.0)?;
-    let lamp_height_edge = r.f32_or("lamp_height_edge", n, 0.0)?;
+    let lamp_edges = read_side_edges(r, LAMP_EDGE_KEYS, 0.0)?;
     Ok(ShapeParams {
         width,
         height,
@@ -272,7 +279,7 @@ fn read_shape(r: &mut TableReader<'_>, edge_curve: EdgeCurve) -> Result<ShapePar
         shear,
         lamp_width,
         lamp_height,
-        lamp_edges: SideEdges::symmetric(lamp_width_edge, lamp_height_edge),
+        lamp_edges,
     })
 }
 

@@ -12,6 +12,7 @@ pub(crate) mod object;
 pub(crate) mod render;
 pub(crate) mod shadow;
 pub(crate) mod texture;
+pub(crate) mod transform;
 
 use super::error::{Error, ErrorKind};
 use super::reader::{Bounds, TableReader};
@@ -30,21 +31,61 @@ pub(crate) const EDGE_CURVES: [(&str, EdgeCurve); 3] = [
 /// `default`) and the per-side overrides `left_edge`, `right_edge`,
 /// `top_edge`, `bottom_edge`; every one >= 0.
 pub(crate) fn read_edges(r: &mut TableReader<'_>, default: f32) -> Result<SideEdges, Error> {
+    read_side_edges(r, EDGE_KEYS, default)
+}
+
+/// The keys of one set of soft edges: both sides of each axis, then the
+/// per-side overrides.
+pub(crate) struct EdgeKeys {
+    pub width: &'static str,
+    pub height: &'static str,
+    pub left: &'static str,
+    pub right: &'static str,
+    pub top: &'static str,
+    pub bottom: &'static str,
+}
+
+/// The edges of a superellipse: `width_edge`, ..., `bottom_edge`.
+pub(crate) const EDGE_KEYS: EdgeKeys = EdgeKeys {
+    width: "width_edge",
+    height: "height_edge",
+    left: "left_edge",
+    right: "right_edge",
+    top: "top_edge",
+    bottom: "bottom_edge",
+};
+
+/// The edges of a light's lamp face (z = 0): `lamp_width_edge`, ...,
+/// `lamp_bottom_edge`.
+pub(crate) const LAMP_EDGE_KEYS: EdgeKeys = EdgeKeys {
+    width: "lamp_width_edge",
+    height: "lamp_height_edge",
+    left: "lamp_left_edge",
+    right: "lamp_right_edge",
+    top: "lamp_top_edge",
+    bottom: "lamp_bottom_edge",
+};
+
+/// Reads the edges named by `keys`: the two axis keys (default
+/// `default`), then each per-side override; every one >= 0.
+pub(crate) fn read_side_edges(
+    r: &mut TableReader<'_>,
+    keys: EdgeKeys,
+    default: f32,
+) -> Result<SideEdges, Error> {
     let b = Bounds::NON_NEG;
-    let width_edge = r.f32_or("width_edge", b, default)?;
-    let height_edge = r.f32_or("height_edge", b, default)?;
+    let width_edge = r.f32_or(keys.width, b, default)?;
+    let height_edge = r.f32_or(keys.height, b, default)?;
     let mut edges = SideEdges::symmetric(width_edge, height_edge);
-    if let Some(x) = r.f32("left_edge", b)? {
-        edges.left = x;
-    }
-    if let Some(x) = r.f32("right_edge", b)? {
-        edges.right = x;
-    }
-    if let Some(x) = r.f32("top_edge", b)? {
-        edges.top = x;
-    }
-    if let Some(x) = r.f32("bottom_edge", b)? {
-        edges.bottom = x;
+    for (key, side) in [
+        (keys.left, &mut edges.left),
+        (keys.right, &mut edges.right),
+        (keys.top, &mut edges.top),
+        (keys.bottom, &mut edges.bottom),
+    ] {
+        if let Some(x) = r.f32(key, b)? {
+            *side = x;
+        }
     }
     Ok(edges)
 }

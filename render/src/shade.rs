@@ -24,7 +24,22 @@
 //! The fluorescent glow (section 2.7's "blue glow of the white shirt")
 //! responds to the ultraviolet channel as diffuse light does, cosine-weighted
 //! and scaled by the light's diffuse scale, and is emitted in the material's
-//! `fluorescence` color regardless of `Cs`. Because every term belongs to
+//! `fluorescence` color regardless of `Cs`.
+//!
+//! # Reacting to specific lights
+//! "An identifier for each light source so that surfaces can react
+//! differently to specific lights" (section 2.7): a material's
+//! [`LightResponse`] (the `[[material]]` keys `light_gain`, `light_tint`,
+//! `only_light_ids`) multiplies the whole share of each light by the factor
+//! of that light's `id`,
+//!
+//! ```text
+//! light's share of Ci = response(id) · (the share above)     response(id) = gain(id) · tint(id), or 0
+//! ```
+//!
+//! which is zero for a light that `only_light_ids` leaves out. The share is
+//! linear in the light, so a gain of 0.5 for id 2 halves exactly what the
+//! lights with id 2 contribute to the surface. Because every term belongs to
 //! exactly one light, the per-light layers of the output sum to the beauty.
 //!
 //! # Radiometric convention
@@ -34,10 +49,10 @@
 
 use glam::Vec3;
 use lightrig::{Illumination, Light};
-use rig::MaterialDesc;
+use rig::{LightResponse, MaterialDesc};
 
 /// A material ready for shading (see the module doc for the formula).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Material {
     /// `Cs`, linear RGB.
     pub color: Vec3,
@@ -53,6 +68,9 @@ pub struct Material {
     pub specular_color: Vec3,
     /// Color emitted per unit of cosine-weighted incident ultraviolet.
     pub fluorescence: Vec3,
+    /// The reaction to specific lights by id; `None` for the same reaction
+    /// to every light (the factor 1, and no work per light).
+    pub light_response: Option<Box<LightResponse>>,
 }
 
 impl Material {
@@ -68,6 +86,8 @@ impl Material {
             exponent: 1.0 / desc.roughness.max(f32::MIN_POSITIVE),
             specular_color: desc.specular_color,
             fluorescence: desc.fluorescence,
+            light_response: (!desc.light_response.is_identity())
+                .then(|| Box::new(desc.light_response.clone())),
         }
     }
 
@@ -80,12 +100,38 @@ impl Material {
         }
     }
 
+    /// The factor on the share of a light with id `id` (linear RGB, each
+    /// >= 0): [`LightResponse::factor`], or 1 without a response.
+    #[inline]
+    #[must_use]
+    pub fn response(&self, id: i64) -> Vec3 {
+        self.light_response
+            .as_ref()
+            .map_or(Vec3::ONE, |r| r.factor(id))
+    }
+
     /// This light's share of the color leaving the surface (the module
-    /// doc's formula). `n` and `v` are unit vectors, `n` face-forwarded so
-    /// that `n · v >= 0`.
+    /// doc's formula, with the material's response to the light's `id`).
+    /// `n` and `v` are unit vectors, `n` face-forwarded so that
+    /// `n · v >= 0`.
     #[inline]
     #[must_use]
     pub fn shade(&self, light: &Light, illumination: &Illumination, n: Vec3, v: Vec3) -> Vec3 {
+        match &self.light_response {
+            None => self.plastic(light, illumination, n, v),
+            Some(r) => {
+                let factor = r.factor(light.id);
+                if factor == Vec3::ZERO {
+                    return Vec3::ZERO;
+                }
+                factor * self.plastic(light, illumination, n, v)
+            }
+        }
+    }
+
+    /// The share without the response to the light's id.
+    #[inline]
+    fn plastic(&self, light: &Light, illumination: &Illumination, n: Vec3, v: Vec3) -> Vec3 {
         let cl = illumination.color;
         let l = illumination.to_light;
         let n_dot_l = n.dot(l);
@@ -152,6 +198,7 @@ mod tests {
             exponent: 10.0,
             specular_color: Vec3::ONE,
             fluorescence: Vec3::ZERO,
+            light_response: None,
         };
         let c = m.shade(
             &light(0.0, 1.0, 1.0),
@@ -180,6 +227,7 @@ mod tests {
             exponent: 4.0,
             specular_color: Vec3::new(1.0, 0.0, 0.0),
             fluorescence: Vec3::new(0.0, 0.0, 2.0),
+            light_response: None,
         };
         let l = illum(Vec3::new(1.0, 1.0, 0.0), Vec3::splat(2.0), 0.5);
         let n = Vec3::Y;

@@ -608,4 +608,26 @@ mod keyed_transform {
             "the transform is singular (not invertible) at frame 2",
         );
     }
+
+    #[test]
+    fn mangled_keyed_transforms_and_id_tables_never_panic() {
+        // Every prefix of the text, at a few frames: an error or a
+        // document, never a panic.
+        let texts = [
+            "[[light]]\nname = \"k\"\ntransform = { keys = [[1, [[1, 0, 0, 0], [0, 0, -1, 4], \
+             [0, 1, 0, 0], [0, 0, 0, 1]]], [9, [[0, 0, 2, 1], [0, 1e30, 0, 0], [-1, 0, 0, 0], \
+             [0, 0, 0, 1]]]], interpolation = \"catmull-rom\" }\n",
+            "[[material]]\nname = \"m\"\nlight_gain = { 2 = [[1, 0.5], [3, 2]], -9 = 1e39 }\n\
+             light_tint = { 99999999999999999999 = [1, 0, 0] }\nonly_light_ids = [2, -9]\n",
+        ];
+        for text in texts {
+            for end in 0..=text.len() {
+                if let Some(prefix) = text.get(..end) {
+                    for frame in [-1.0, 1.0, 5.0, 30.0] {
+                        let _ = rig::parse_str_frame(prefix, None, frame);
+                    }
+                }
+            }
+        }
+    }
 }

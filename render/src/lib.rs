@@ -94,13 +94,13 @@ pub mod scene;
 pub mod shade;
 pub mod shadow;
 pub mod visible;
+mod window;
 
 pub use camera::Camera;
 pub use error::{RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
 pub use output::{write_exr, write_exr_with, write_png, ExrCompression};
 pub use packet::{PacketRay, PACKET_SIZE};
-pub use render::{
-    render, Frame, LightLayer, RenderOptions, RenderStats, Window, MAX_THREADS, TILE,
-};
+pub use render::{render, Frame, LightLayer, RenderOptions, RenderStats, MAX_THREADS};
 pub use scene::{Scene, SceneStats};
 pub use visible::Visibility;
+pub use window::{Window, TILE};

@@ -7,6 +7,7 @@ use crate::sample::{pixel_seed, Filter, Pattern};
 use crate::scene::{Hit, Scene};
 use crate::shadow::SceneOccluder;
 use crate::visible::{Primary, Visibility, NO_TRIANGLE};
+use crate::window::Window;
 use glam::Vec3;
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
@@ -14,47 +15,10 @@ use std::time::{Duration, Instant};
 /// Most worker threads a render accepts ([`RenderOptions::threads`]).
 pub const MAX_THREADS: usize = 1024;
 
-/// Tile side in pixels: tiles are the unit of parallel work and of progress.
-pub const TILE: u32 = 32;
-
 /// Most camera samples a tile keeps buffers for at once (positions,
 /// proposals, depth keys: 24 bytes each); a tile with more (above 64 spp)
 /// is rendered in strips of rows.
 const STRIP_SAMPLES: usize = 65_536;
-
-/// A half-open pixel rectangle of the full image: columns `x0..x1`, rows
-/// `y0..y1`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Window {
-    /// First column.
-    pub x0: u32,
-    /// First row.
-    pub y0: u32,
-    /// One past the last column.
-    pub x1: u32,
-    /// One past the last row.
-    pub y1: u32,
-}
-
-impl Window {
-    /// Columns in the window.
-    #[must_use]
-    pub fn width(&self) -> u32 {
-        self.x1 - self.x0
-    }
-
-    /// Rows in the window.
-    #[must_use]
-    pub fn height(&self) -> u32 {
-        self.y1 - self.y0
-    }
-
-    /// Pixels in the window.
-    #[must_use]
-    pub fn pixels(&self) -> usize {
-        self.width() as usize * self.height() as usize
-    }
-}
 
 /// How to run a render (what the scene file does not say).
 #[derive(Clone, Debug, Default)]
@@ -213,17 +177,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
             what,
         })?;
 
-    let mut tiles = Vec::new();
-    for y0 in (window.y0..window.y1).step_by(TILE as usize) {
-        for x0 in (window.x0..window.x1).step_by(TILE as usize) {
-            tiles.push(Window {
-                x0,
-                y0,
-                x1: (x0 + TILE).min(window.x1),
-                y1: (y0 + TILE).min(window.y1),
-            });
-        }
-    }
+    let tiles = window.tiles();
 
     // A pool of its own for an explicit thread count; rayon's global pool
     // (one thread per core, already running) for 0.

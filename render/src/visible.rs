@@ -36,8 +36,8 @@
 
 use crate::camera::Camera;
 use crate::raster::{ceil2_floor2, clip, clip_test, par_bin, transpose, BinSink, Binned};
-use crate::render::{Window, TILE};
 use crate::scene::Scene;
+use crate::window::{Window, TILE};
 use glam::{Vec2, Vec3, Vec3A};
 
 /// The scene's choice (`[render] visibility`) between this module's path
@@ -77,8 +77,8 @@ pub(crate) const NO_TRIANGLE: u32 = u32::MAX;
 
 impl Primary {
     /// Projects and bins every triangle of `scene` for the tiles of
-    /// `window` (row-major, [`TILE`] pixels, as the renderer lays them
-    /// out); `radius` is the pixel filter's half-width (samples of pixel
+    /// `window` (bin `i` is tile `i` of [`Window::tiles`], as the renderer
+    /// lays them out); `radius` is the pixel filter's half-width (samples of pixel
     /// `x` lie in `[x + 0.5 − radius, x + 0.5 + radius)`).
     pub(crate) fn new(scene: &Scene, camera: &Camera, window: Window, radius: f32) -> Self {
         let ortho = camera.is_orthographic();

@@ -29,6 +29,7 @@ Examples:
   lightrig render shot.rig -o shot.%04d.exr --frames 1-48:4    # 1, 5, ..., 45
   lightrig render shot.rig -o shot.####.exr                     # [render] frames
   lightrig render shot.rig -o tile.exr --crop 0,0,320,180 --frame 7
+  lightrig render shot.rig -o small.exr --half --exr-compression piz
 ")]
 pub struct RenderArgs {
     /// The .rig scene to render (mesh paths in it are relative to its folder).
@@ -37,9 +38,10 @@ pub struct RenderArgs {
 
     /// The multi-layer OpenEXR to write: the beauty as R G B A, one layer
     /// per light (`key.R key.G key.B`, ...; a light's layer includes its
-    /// fog), Z, N.X N.Y N.Z, id, ultraviolet and, with fog, `fog.R fog.G
-    /// fog.B` (the fog alone). Written to a temporary file and renamed, so a failed
-    /// render leaves an earlier file intact. A frame-number pattern
+    /// fog, and the layers sum to the beauty), Z, N.X N.Y N.Z, id,
+    /// ultraviolet and, with fog, `fog.R fog.G fog.B` (the fog alone).
+    /// Every channel is a 32-bit float (see --half). Written to a temporary
+    /// file and renamed, so a failed render leaves an earlier file intact. A frame-number pattern
     /// (`out.####.exr`, `out.%04d.exr`) is replaced by each frame; it is
     /// required when several frames are rendered.
     #[arg(short, long, value_name = "OUT.exr")]
@@ -107,12 +109,23 @@ pub struct RenderArgs {
     pub visibility: Option<VisibilityArg>,
 
     /// How the EXR's scanlines are compressed, all lossless: `zip` gives
-    /// the smallest files; `rle` writes about 3 times faster at twice the
-    /// size, `none` faster still at 4 times (1920x1080, 3 lights: 31, 60
-    /// and 120 MB). Writing a ZIP EXR can take longer than the render
-    /// itself; the summary line shows both.
+    /// the smallest files; `rle` writes about twice as fast at about twice
+    /// the size, `none` a little faster still at 3 times (1920x1080, 3
+    /// lights and fog: 63, 138 and 182 MB; with --half 24, 57 and 112 MB).
+    /// Writing a ZIP EXR can take longer than the render itself; the
+    /// summary line shows both.
     #[arg(long, value_enum, value_name = "CODEC", default_value = "zip")]
     pub exr_compression: CompressionArg,
+
+    /// Write the light layers, fog.*, Z, N.* and ultraviolet as 16-bit half
+    /// floats, for EXRs less than half the size (zip: 24 instead of 63 MB
+    /// at 1920x1080 with 3 lights and fog). Half floats keep about 3
+    /// significant digits and cannot hold values above 65504: a light that
+    /// bright becomes infinite in its layer, and the layers then sum to
+    /// the beauty only to about 1e-3. The beauty (R G B A) and id stay
+    /// 32-bit. [default: every channel 32-bit]
+    #[arg(long)]
+    pub half: bool,
 
     /// No progress bar and no summary line. (The progress bar is also off
     /// when stderr is not a terminal.)
@@ -125,11 +138,11 @@ pub struct RenderArgs {
 pub enum CompressionArg {
     /// ZIP: the smallest files, the slowest to write.
     Zip,
-    /// Run-length: about 3x faster to write than ZIP, about twice the size.
+    /// Run-length: about 2x faster to write than ZIP, about twice the size.
     Rle,
-    /// PIZ: as slow as ZIP, a little larger on rendered images.
+    /// PIZ: slower than ZIP, and larger on rendered images.
     Piz,
-    /// None: the fastest to write, 4x ZIP's size.
+    /// None: the fastest to write, 3x ZIP's size.
     None,
 }
 
@@ -275,8 +288,11 @@ fn render_frame(
     };
     let frame = render::render(&scene, &options).map_err(|e| miette!("{e}"))?;
     let writing = Instant::now();
-    render::write_exr_with(&frame, &output, args.exr_compression.into())
-        .map_err(|e| miette!("{e}"))?;
+    let exr = render::ExrOptions {
+        compression: args.exr_compression.into(),
+        half: args.half,
+    };
+    render::write_exr_with(&frame, &output, exr).map_err(|e| miette!("{e}"))?;
     if let Some(png) = &args.png {
         render::write_png(&frame, &frame_path(png, frame_number)).map_err(|e| miette!("{e}"))?;
     }
@@ -344,6 +360,7 @@ mod tests {
             crop: None,
             visibility: None,
             exr_compression: CompressionArg::Zip,
+            half: false,
             quiet: true,
             frame: None,
             frames: None,

@@ -19,6 +19,8 @@ pub const MAX_SPP: u32 = 4096;
 ///
 /// Every message names the `.rig` file (or `<document>` for a document built
 /// in code) and the table and key at fault, so it can be shown as is.
+/// [`RenderError::kind`] sorts the variants into the broad classes of
+/// [`ErrorKind`], as `rig::Error::kind` does for the document's errors.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum RenderError {
@@ -98,8 +100,7 @@ pub enum RenderError {
         what: String,
     },
     /// Two lights share a name, or a light's name is empty, contains `.`,
-    /// or is a reserved EXR layer (`R`, `G`, `B`, `A`, `Z`, `N`, `id`,
-    /// `ultraviolet`, `fog`, `beauty`).
+    /// or is a reserved EXR layer ([`rig::RESERVED_NAMES`]).
     #[error("{file}: [[light]] name = \"{name}\": {what}")]
     LightName {
         /// The `.rig` file.
@@ -182,6 +183,60 @@ pub enum RenderError {
         /// The reason.
         message: String,
     },
+}
+
+/// What a [`RenderError`] is about, in broad classes: the part of the
+/// document (or of the call) at fault. The error's message says exactly
+/// what.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum ErrorKind {
+    /// An object's mesh file is missing, unreadable or corrupt
+    /// ([`RenderError::Mesh`]).
+    Mesh,
+    /// An object cannot be built: no triangles, an unknown material, a
+    /// transform that is not finite or not invertible.
+    Object,
+    /// A light cannot be compiled, or its name cannot name an EXR layer.
+    Light,
+    /// A `[[shadow]]` cannot be built: a degenerate camera, or a map file
+    /// missing, corrupt, of the wrong size or not writable.
+    Shadow,
+    /// The `[fog]` table has a value the fog cannot use.
+    Fog,
+    /// The `[camera]` is degenerate.
+    Camera,
+    /// A `[render]` setting is out of range: the image size, the samples
+    /// per pixel, the filter radius.
+    Settings,
+    /// A [`RenderOptions`](crate::RenderOptions) value is unusable: a crop
+    /// window outside the image, a thread count above the limit or a pool
+    /// that cannot start.
+    Options,
+    /// An output file could not be written.
+    Output,
+}
+
+impl RenderError {
+    /// The broad class of the error.
+    #[must_use]
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            RenderError::Mesh { .. } => ErrorKind::Mesh,
+            RenderError::NoTriangles { .. }
+            | RenderError::UnknownMaterial { .. }
+            | RenderError::Transform { .. } => ErrorKind::Object,
+            RenderError::Light { .. } | RenderError::LightName { .. } => ErrorKind::Light,
+            RenderError::Shadow { .. } => ErrorKind::Shadow,
+            RenderError::Fog { .. } => ErrorKind::Fog,
+            RenderError::Camera { .. } => ErrorKind::Camera,
+            RenderError::Resolution { .. }
+            | RenderError::Samples { .. }
+            | RenderError::Filter { .. } => ErrorKind::Settings,
+            RenderError::Crop { .. } | RenderError::Threads { .. } => ErrorKind::Options,
+            RenderError::Output { .. } => ErrorKind::Output,
+        }
+    }
 }
 
 /// How a document is named in messages: its path, or `<document>`.

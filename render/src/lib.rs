@@ -97,8 +97,8 @@ pub mod visible;
 mod window;
 
 pub use camera::Camera;
-pub use error::{RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
-pub use output::{write_exr, write_exr_with, write_png, ExrCompression};
+pub use error::{ErrorKind, RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
+pub use output::{write_exr, write_exr_with, write_png, ExrCompression, ExrOptions};
 pub use packet::{PacketRay, PACKET_SIZE};
 pub use render::{render, Frame, LightLayer, RenderOptions, RenderStats, MAX_THREADS};
 pub use scene::{Scene, SceneStats};

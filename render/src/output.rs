@@ -5,17 +5,25 @@
 //!
 //! # EXR layout (`../shared/DECISIONS.md`)
 //! One part, by default ZIP-compressed single scanlines (measured at 1920 x
-//! 1080 with three lights: the same 31 MB as 16-line ZIP blocks in 40 % of
-//! the time; PIZ was as slow as 16-line ZIP and larger, RLE twice the size
-//! and about 3 times faster to write: see [`ExrCompression`]), channels:
+//! 1080 with three lights and half-float layers: the same size as 16-line
+//! ZIP blocks in 40 % of the time, `docs/performance.md`; the other
+//! compressions are in [`ExrCompression`]), channels:
 //! - `R G B A`: the beauty, 32-bit float (so every viewer shows it);
-//! - `<light>.R <light>.G <light>.B` per light, 16-bit half float;
-//! - `Z` (32-bit), `N.X N.Y N.Z` (32-bit), `id` (32-bit float, −1 on a
-//!   miss), `ultraviolet` (32-bit);
-//! - `fog.R fog.G fog.B` (16-bit), when the scene has fog: the fog alone,
-//!   for compositing. It is already part of each light's layer (a light's
+//! - `<light>.R <light>.G <light>.B` per light;
+//! - `Z`, `N.X N.Y N.Z`, `id` (−1 on a miss), `ultraviolet`;
+//! - `fog.R fog.G fog.B`, when the scene has fog: the fog alone, for
+//!   compositing. It is already part of each light's layer (a light's
 //!   layer is its surface light plus its fog) and of the beauty: do not add
 //!   it again.
+//!
+//! Every channel is a 32-bit float by default, so a light's layer holds any
+//! value the beauty can and the layers sum to the beauty to f32 rounding.
+//! [`ExrOptions::half`] (`--half`) writes the light layers, `fog.*`, `Z`,
+//! `N.*` and `ultraviolet` as 16-bit half floats instead, for files less
+//! than half the size with ZIP (24 MB instead of 63 MB, see
+//! [`ExrCompression`]): those then keep about 3 significant digits and become
+//! infinite above 65,504. The beauty and `id` stay 32-bit (a half float
+//! counts objects exactly only to 2,048).
 //!
 //! The display window is the full image; the data window is the render
 //! window (the crop, or all of it).
@@ -28,71 +36,93 @@ use std::path::Path;
 
 /// How [`write_exr_with`] compresses the EXR's scanlines. Every choice is
 /// lossless and opens in Nuke, Blender and OpenEXR's own tools; they trade
-/// file size for writing time (measured at 1920 x 1080 with three lights,
-/// 22 channels, on 2 cores: `docs/performance.md`, "Writing the EXR").
+/// file size for writing time. The figures below are `examples/fig02.rig`
+/// at 1920 x 1080 (three lights and fog, 22 channels) on 2 shared cores,
+/// every channel 32-bit, then with [`ExrOptions::half`] in parentheses.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum ExrCompression {
-    /// ZIP (deflate), one scanline per block: the smallest files (31 MB
-    /// there) and the slowest to write. The default.
+    /// ZIP (deflate), one scanline per block: the smallest files, 63 MB
+    /// (24 MB), written in 3.2 s (2.8 s). The default.
     #[default]
     Zip,
-    /// Run-length encoding: about 3 times faster to write than ZIP, about
-    /// twice the size (60 MB).
+    /// Run-length encoding: about twice as fast to write as ZIP (1.7 s),
+    /// about twice the size (138 MB; 57 MB).
     Rle,
-    /// PIZ (wavelet and Huffman): as slow as ZIP to write, a little larger
-    /// (40 MB) on rendered images.
+    /// PIZ (wavelet and Huffman): slower than ZIP to write (5.4 s; 3.4 s)
+    /// and larger (85 MB; 40 MB) on rendered images.
     Piz,
-    /// No compression: the fastest to write, 4 times ZIP's size (120 MB).
+    /// No compression: the fastest to write (1.5 s), 3 times ZIP's size
+    /// (182 MB; 112 MB).
     Uncompressed,
 }
 
-/// Writes the frame's AOVs as one ZIP-compressed EXR (layout in the module
-/// doc): [`write_exr_with`] and [`ExrCompression::Zip`].
-pub fn write_exr(frame: &Frame, path: &Path) -> std::result::Result<(), RenderError> {
-    write_exr_with(frame, path, ExrCompression::Zip)
+/// How [`write_exr_with`] writes an EXR. The default is what
+/// [`write_exr`] writes: ZIP, every channel 32-bit.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ExrOptions {
+    /// How the scanlines are compressed (all lossless).
+    pub compression: ExrCompression,
+    /// Write the light layers, `fog.*`, `Z`, `N.*` and `ultraviolet` as
+    /// 16-bit half floats (`--half`): smaller files, about 3 significant
+    /// digits, infinite above 65,504, so the layers then sum to the beauty
+    /// only to about 1e-3. The beauty and `id` stay 32-bit. `false` (the
+    /// default): every channel 32-bit.
+    pub half: bool,
 }
 
-/// Writes the frame's AOVs as one EXR (layout in the module doc), its
-/// scanlines compressed by `compression`.
+/// Writes the frame's AOVs as one EXR with the default [`ExrOptions`]
+/// (ZIP, every channel 32-bit; layout in the module doc).
+pub fn write_exr(frame: &Frame, path: &Path) -> std::result::Result<(), RenderError> {
+    write_exr_with(frame, path, ExrOptions::default())
+}
+
+/// Writes the frame's AOVs as one EXR (layout in the module doc), with the
+/// compression and channel precision of `options`.
 pub fn write_exr_with(
     frame: &Frame,
     path: &Path,
-    compression: ExrCompression,
+    options: ExrOptions,
 ) -> std::result::Result<(), RenderError> {
     let w = &frame.window;
     let n = w.pixels();
     let mut channels: Vec<AnyChannel<FlatSamples>> = Vec::new();
     let f32s = |f: &dyn Fn(usize) -> f32| FlatSamples::F32((0..n).map(f).collect());
-    let f16s =
-        |f: &dyn Fn(usize) -> f32| FlatSamples::F16((0..n).map(|i| f16::from_f32(f(i))).collect());
+    // The light layers, fog and AOVs: 32-bit, or half floats on request.
+    let layer = |f: &dyn Fn(usize) -> f32| {
+        if options.half {
+            FlatSamples::F16((0..n).map(|i| f16::from_f32(f(i))).collect())
+        } else {
+            f32s(f)
+        }
+    };
     for (c, name) in ["R", "G", "B", "A"].iter().enumerate() {
         channels.push(AnyChannel::new(*name, f32s(&|i| frame.beauty[i][c])));
     }
-    for layer in &frame.lights {
+    for light in &frame.lights {
         for (c, suffix) in ["R", "G", "B"].iter().enumerate() {
-            let name = format!("{}.{suffix}", layer.name);
+            let name = format!("{}.{suffix}", light.name);
             let text = Text::new_or_none(&name).ok_or_else(|| RenderError::Output {
                 path: path.to_path_buf(),
                 message: format!(
                     "light `{}` cannot name an EXR channel (non-ASCII or too long)",
-                    layer.name
+                    light.name
                 ),
             })?;
-            channels.push(AnyChannel::new(text, f16s(&|i| layer.pixels[i][c])));
+            channels.push(AnyChannel::new(text, layer(&|i| light.pixels[i][c])));
         }
     }
-    channels.push(AnyChannel::new("Z", f32s(&|i| frame.depth[i])));
+    channels.push(AnyChannel::new("Z", layer(&|i| frame.depth[i])));
     for (c, name) in ["N.X", "N.Y", "N.Z"].iter().enumerate() {
-        channels.push(AnyChannel::new(*name, f32s(&|i| frame.normal[i][c])));
+        channels.push(AnyChannel::new(*name, layer(&|i| frame.normal[i][c])));
     }
     channels.push(AnyChannel::new("id", f32s(&|i| frame.id[i])));
     channels.push(AnyChannel::new(
         "ultraviolet",
-        f32s(&|i| frame.ultraviolet[i]),
+        layer(&|i| frame.ultraviolet[i]),
     ));
     if !frame.fog.is_empty() {
         for (c, name) in ["fog.R", "fog.G", "fog.B"].iter().enumerate() {
-            channels.push(AnyChannel::new(*name, f16s(&|i| frame.fog[i][c])));
+            channels.push(AnyChannel::new(*name, layer(&|i| frame.fog[i][c])));
         }
     }
 
@@ -100,11 +130,11 @@ pub fn write_exr_with(
         layer_position: Vec2(w.x0 as i32, w.y0 as i32),
         ..LayerAttributes::default()
     };
-    let layer = Layer::new(
+    let part = Layer::new(
         (w.width() as usize, w.height() as usize),
         attributes,
         Encoding {
-            compression: match compression {
+            compression: match options.compression {
                 ExrCompression::Zip => Compression::ZIP1,
                 ExrCompression::Rle => Compression::RLE,
                 ExrCompression::Piz => Compression::PIZ,
@@ -120,7 +150,7 @@ pub fn write_exr_with(
             frame.width as usize,
             frame.height as usize,
         ))),
-        layer,
+        part,
     );
     write_atomically(path, |file| {
         image

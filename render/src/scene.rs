@@ -19,20 +19,6 @@ use obvhs::BvhBuildParams;
 use rig::{CameraDesc, Document, Geometry, PixelFilter, Primitive, RenderSettings};
 use std::time::{Duration, Instant};
 
-/// Light names that would collide with the EXR's own layers.
-pub const RESERVED_LAYER_NAMES: &[&str] = &[
-    "R",
-    "G",
-    "B",
-    "A",
-    "Z",
-    "N",
-    "id",
-    "ultraviolet",
-    "fog",
-    "beauty",
-];
-
 /// The BVH preset: obvhs's BVH2 with `BvhBuildParams::fast_build()`.
 ///
 /// Chosen by measurement: `cargo run --release -p render --example
@@ -232,7 +218,7 @@ impl Scene {
 
         // Lights: names unique and not reserved, each compiled once.
         for (i, l) in light_descs.iter().enumerate() {
-            let what = if RESERVED_LAYER_NAMES.contains(&l.name.as_str()) {
+            let what = if rig::RESERVED_NAMES.contains(&l.name.as_str()) {
                 Some("the name of a reserved EXR layer (R G B A Z N id ultraviolet fog beauty)")
             } else if l.name.is_empty() {
                 Some("a light needs a name (it names its EXR layer)")

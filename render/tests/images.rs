@@ -1,6 +1,8 @@
 //! Integration tests of the renderer on small images: where the lights
-//! land, selection, layer sums, determinism, crops, EXR/PNG output, errors.
-//! Shadows are not rendered yet, so every test is about direct light alone.
+//! land, selection, each light's layer against a render of that light
+//! alone, determinism, crops, EXR/PNG output and its channel types, errors.
+//! (Shadows, fog and textures have their own tests: `shadow_raster.rs`,
+//! `tests/tests/figures*.rs`, `tests/tests/plates.rs`.)
 
 mod common;
 
@@ -30,6 +32,56 @@ fn layer<'a>(frame: &'a Frame, name: &str) -> &'a [Vec3] {
         .find(|l| l.name == name)
         .unwrap_or_else(|| panic!("no layer {name}"))
         .pixels
+}
+
+/// An EXR read back: its first (only) layer, every channel, flat samples.
+type Exr =
+    exr::prelude::Image<exr::prelude::Layer<exr::prelude::AnyChannels<exr::prelude::FlatSamples>>>;
+
+/// The first layer of the EXR at `path`, every channel, flat samples.
+fn read_exr(path: &std::path::Path) -> Exr {
+    use exr::prelude::*;
+    read()
+        .no_deep_data()
+        .largest_resolution_level()
+        .all_channels()
+        .first_valid_layer()
+        .all_attributes()
+        .from_file(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Channel `name` of an EXR read back.
+fn exr_channel<'a>(
+    image: &'a Exr,
+    name: &str,
+) -> &'a exr::prelude::AnyChannel<exr::prelude::FlatSamples> {
+    image
+        .layer_data
+        .channel_data
+        .list
+        .iter()
+        .find(|c| c.name.to_string() == name)
+        .unwrap_or_else(|| panic!("no channel {name}"))
+}
+
+/// Channel `name` of an EXR read back, as f32 values (row-major over the
+/// data window).
+fn exr_values(image: &Exr, name: &str) -> Vec<f32> {
+    exr_channel(image, name)
+        .sample_data
+        .values_as_f32()
+        .collect()
+}
+
+/// Whether channel `name` is stored as half floats (else 32-bit floats;
+/// the renderer writes no integer channels).
+fn exr_is_half(image: &Exr, name: &str) -> bool {
+    match exr_channel(image, name).sample_data {
+        exr::prelude::FlatSamples::F16(_) => true,
+        exr::prelude::FlatSamples::F32(_) => false,
+        exr::prelude::FlatSamples::U32(_) => panic!("{name} is an integer channel"),
+    }
 }
 
 /// Object indices of the Fig. 2 document.
@@ -439,41 +491,250 @@ mod selection {
         assert!(key_on_torus > torus / 2, "{key_on_torus} of {torus}");
         assert!(key_elsewhere > 100);
     }
+}
 
+/// Each light's EXR layer against an independent derivation: a render of
+/// the same document with the other lights removed from it (its beauty is
+/// then that light alone), and the beauty against the sum of those renders.
+mod layers {
+    use super::*;
+    use lightrig_render::ExrOptions;
+    use std::path::Path;
+
+    /// Renders `doc`, writes its EXR as `name.exr` into `dir` with
+    /// `options`, and reads the file back.
+    fn render_to_exr(doc: &Document, dir: &Path, name: &str, options: ExrOptions) -> (Frame, Exr) {
+        let frame = render_doc(doc, &opts(0));
+        let path = dir.join(format!("{name}.exr"));
+        lightrig_render::write_exr_with(&frame, &path, options).unwrap();
+        (frame, read_exr(&path))
+    }
+
+    /// `doc` with every light but `name` removed.
+    fn alone(doc: &Document, name: &str) -> Document {
+        let mut doc = doc.clone();
+        doc.lights.retain(|l| l.name == name);
+        assert_eq!(doc.lights.len(), 1, "{name}");
+        doc
+    }
+
+    /// Channels `prefix.R prefix.G prefix.B` (or `R G B` for an empty
+    /// prefix) of pixel `i`.
+    fn rgb(channels: &[Vec<f32>; 3], i: usize) -> Vec3 {
+        Vec3::new(channels[0][i], channels[1][i], channels[2][i])
+    }
+
+    fn rgb_channels(image: &Exr, prefix: &str) -> [Vec<f32>; 3] {
+        ["R", "G", "B"].map(|c| {
+            let name = if prefix.is_empty() {
+                c.to_string()
+            } else {
+                format!("{prefix}.{c}")
+            };
+            exr_values(image, &name)
+        })
+    }
+
+    fn load(dir: &Path, text: &str) -> Document {
+        let path = dir.join("scene.rig");
+        std::fs::write(&path, text).unwrap();
+        rig::load(&path).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// Fig. 14 (the set of Fig. 1, three lights sharing the key's shadow
+    /// map, whose camera is written out so that it does not depend on which
+    /// lights exist, fog) with every term that goes to a light's layer:
+    /// diffuse, specular, ambient, the fluorescence its ultraviolet causes,
+    /// its shadow and its fog (on two lights).
     #[test]
-    fn light_layers_sum_to_the_beauty() {
-        let mut doc = fig02(64, 48, 4);
-        // Specular and fluorescence too, so every term is covered.
-        for m in &mut doc.materials {
-            m.ks = 0.5;
-            m.roughness = 0.1;
-            m.fluorescence = Vec3::new(0.0, 0.2, 0.9);
+    fn each_light_layer_is_a_render_of_that_light_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        let fig14 = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/fig14.rig");
+        let doc = load(
+            dir.path(),
+            &format!(
+                r#"include = [{:?}]
+
+[render]
+width = 64
+height = 48
+spp = 4
+
+[[light]]
+name = "key"
+ultraviolet = 0.5
+ambient = 0.05
+
+[[light]]
+name = "fill1"
+specular = 1
+fog = true
+
+[[material]]
+name = "floor"
+ka = 1
+ks = 0.5
+roughness = 0.1
+fluorescence = [0.0, 0.2, 0.9]
+
+[[material]]
+name = "torus"
+ks = 0.5
+fluorescence = [0.3, 0.0, 0.6]
+"#,
+                fig14.to_str().unwrap()
+            ),
+        );
+        assert_eq!(doc.lights.len(), 3);
+        assert!(doc.fog.is_some());
+        // A miss adds the background to the beauty alone.
+        assert_eq!(doc.render.background, Vec3::ZERO);
+        let (frame, exr) = render_to_exr(&doc, dir.path(), "all", ExrOptions::default());
+        let n = frame.beauty.len();
+        let mut sum = vec![Vec3::ZERO; n];
+        for light in &doc.lights {
+            let solo = render_doc(&alone(&doc, &light.name), &opts(0));
+            let layer = rgb_channels(&exr, &light.name);
+            let mut lit = 0;
+            for (i, total) in sum.iter_mut().enumerate() {
+                let expected = Vec3::from_slice(&solo.beauty[i][..3]);
+                let got = rgb(&layer, i);
+                assert!(
+                    (got - expected).abs().max_element() <= 1e-6 * expected.max_element().max(1e-3),
+                    "{} at pixel {i}: layer {got}, alone {expected}",
+                    light.name
+                );
+                *total += expected;
+                lit += usize::from(expected.min_element() > 0.0);
+            }
+            assert!(lit > n / 4, "{} lights {lit} of {n} pixels", light.name);
         }
-        for l in &mut doc.lights {
-            l.params.ultraviolet = 0.5;
-            l.params.ambient = 0.05;
-        }
-        doc.materials[0].ka = 1.0;
-        let frame = render_doc(&doc, &opts(0));
-        let mut lit = 0;
-        for i in 0..frame.beauty.len() {
-            let sum: Vec3 = frame.lights.iter().map(|l| l.pixels[i]).sum();
-            let b = Vec3::from_slice(&frame.beauty[i][..3]);
+        let beauty = rgb_channels(&exr, "");
+        for (i, expected) in sum.iter().enumerate() {
+            let b = rgb(&beauty, i);
             assert!(
-                (sum - b).abs().max_element() <= 1e-5 * b.max_element().max(1.0),
-                "{i}: {sum} vs {b}"
-            );
-            lit += usize::from(
-                frame
-                    .lights
-                    .iter()
-                    .filter(|l| l.pixels[i] != Vec3::ZERO)
-                    .count()
-                    > 1,
+                (b - *expected).abs().max_element() <= 1e-5 * b.max_element().max(1e-3),
+                "pixel {i}: beauty {b}, sum of the lights alone {expected}"
             );
         }
-        assert!(lit > 1000);
+        // The test covers what it says: fog, ultraviolet, a shadowed fill.
+        assert!(frame.fog.iter().filter(|f| f.min_element() > 0.0).count() > n / 2);
         assert!(frame.ultraviolet.iter().any(|&u| u > 0.0));
+    }
+
+    /// A light of intensity 10^6 is far above the largest half float
+    /// (65,504): its layer holds it, equal to the light's share of the
+    /// beauty, unless `--half` (`ExrOptions::half`) asks for half floats,
+    /// which this test also reads back, channel type by channel type.
+    #[test]
+    fn a_light_of_intensity_1e6_survives_in_its_layer() {
+        let dir = tempfile::tempdir().unwrap();
+        let doc = load(
+            dir.path(),
+            r#"[render]
+width = 32
+height = 24
+spp = 2
+
+[camera]
+from = [0, 3, 3]
+to = [0, 0, 0]
+
+[fog]
+density = 0.05
+step_length = 0.5
+
+[[light]]
+name = "sun"
+from = [0, 4, 0]
+to = [0, 0, 0]
+shape = "none"
+intensity = 1e6
+ultraviolet = 1
+
+[[light]]
+name = "fill"
+from = [2, 3, 2]
+to = [0, 0, 0]
+shape = "none"
+intensity = 0.5
+
+[[object]]
+name = "floor"
+primitive = "plane"
+size = 20
+"#,
+        );
+        let (_, exr) = render_to_exr(&doc, dir.path(), "f32", ExrOptions::default());
+        let sun = rgb_channels(&exr, "sun");
+        let fill = rgb_channels(&exr, "fill");
+        let beauty = rgb_channels(&exr, "");
+        let solo = render_doc(&alone(&doc, "sun"), &opts(0));
+        let mut above_half = 0;
+        for i in 0..solo.beauty.len() {
+            let (s, f, b) = (rgb(&sun, i), rgb(&fill, i), rgb(&beauty, i));
+            let expected = Vec3::from_slice(&solo.beauty[i][..3]);
+            assert!(s.is_finite(), "pixel {i}: {s}");
+            assert!(
+                (s - expected).abs().max_element() <= 1e-6 * expected.max_element(),
+                "pixel {i}: layer {s}, the sun alone {expected}"
+            );
+            assert!(
+                (s + f - b).abs().max_element() <= 1e-6 * b.max_element(),
+                "pixel {i}: {s} + {f} vs beauty {b}"
+            );
+            above_half += usize::from(s.max_element() > 65_504.0);
+        }
+        assert!(above_half > 100, "{above_half} pixels above 65504");
+
+        // Every channel is 32-bit by default; with `half`, the light
+        // layers, fog and AOVs are half floats (and the sun's brightest
+        // pixels overflow to infinity, as documented), the beauty and id
+        // stay 32-bit.
+        let (_, half) = render_to_exr(
+            &doc,
+            dir.path(),
+            "half",
+            ExrOptions {
+                half: true,
+                ..ExrOptions::default()
+            },
+        );
+        let halves = [
+            "sun.R",
+            "sun.G",
+            "sun.B",
+            "fill.R",
+            "fill.G",
+            "fill.B",
+            "fog.R",
+            "fog.G",
+            "fog.B",
+            "Z",
+            "N.X",
+            "N.Y",
+            "N.Z",
+            "ultraviolet",
+        ];
+        let full = ["R", "G", "B", "A", "id"];
+        assert_eq!(
+            exr.layer_data.channel_data.list.len(),
+            halves.len() + full.len()
+        );
+        for name in halves {
+            assert!(!exr_is_half(&exr, name), "{name} is half by default");
+            assert!(exr_is_half(&half, name), "{name} is not half with `half`");
+        }
+        for name in full {
+            assert!(!exr_is_half(&exr, name), "{name}");
+            assert!(!exr_is_half(&half, name), "{name} is half with `half`");
+        }
+        let sun_half = exr_values(&half, "sun.R");
+        let r_half = exr_values(&half, "R");
+        for i in 0..sun_half.len() {
+            assert_eq!(sun_half[i].is_infinite(), sun[0][i] > 65_504.0, "{i}");
+            assert_eq!(r_half[i], beauty[0][i]);
+        }
     }
 }
 
@@ -537,6 +798,7 @@ mod determinism {
             matches!(err, lightrig_render::RenderError::Threads { .. }),
             "{err}"
         );
+        assert_eq!(err.kind(), lightrig_render::ErrorKind::Options);
     }
 
     #[test]
@@ -574,6 +836,7 @@ mod determinism {
                 matches!(err, lightrig_render::RenderError::Crop { .. }),
                 "{err}"
             );
+            assert_eq!(err.kind(), lightrig_render::ErrorKind::Options);
         }
     }
 }
@@ -581,18 +844,6 @@ mod determinism {
 mod output {
     use super::*;
     use exr::prelude::*;
-
-    /// The first layer of the EXR at `path`, every channel, flat samples.
-    fn read_exr(path: &std::path::Path) -> Image<Layer<AnyChannels<FlatSamples>>> {
-        read()
-            .no_deep_data()
-            .largest_resolution_level()
-            .all_channels()
-            .first_valid_layer()
-            .all_attributes()
-            .from_file(path)
-            .unwrap()
-    }
 
     #[test]
     fn exr_round_trip_with_the_expected_channels_and_windows() {
@@ -655,33 +906,22 @@ mod output {
         assert_eq!(layer.attributes.layer_position, Vec2(5, 4));
         assert_eq!(layer.size, Vec2(32, 18));
 
-        let channel = |name: &str| {
-            layer
-                .channel_data
-                .list
-                .iter()
-                .find(|c| c.name.to_string() == name)
-                .unwrap()
-        };
-        let r: Vec<f32> = channel("R").sample_data.values_as_f32().collect();
-        let a: Vec<f32> = channel("A").sample_data.values_as_f32().collect();
-        let z: Vec<f32> = channel("Z").sample_data.values_as_f32().collect();
-        let id: Vec<f32> = channel("id").sample_data.values_as_f32().collect();
-        let key: Vec<f32> = channel("key.G").sample_data.values_as_f32().collect();
-        assert!(matches!(channel("R").sample_data, FlatSamples::F32(_)));
-        assert!(matches!(channel("Z").sample_data, FlatSamples::F32(_)));
-        assert!(matches!(channel("key.G").sample_data, FlatSamples::F16(_)));
+        let r = exr_values(&image, "R");
+        let a = exr_values(&image, "A");
+        let z = exr_values(&image, "Z");
+        let id = exr_values(&image, "id");
+        let key = exr_values(&image, "key.G");
+        // Every channel 32-bit by default.
+        for name in &names {
+            assert!(!exr_is_half(&image, name), "{name} is half");
+        }
+        let key_index = frame.lights.iter().position(|l| l.name == "key").unwrap();
         for i in 0..frame.beauty.len() {
             assert_eq!(r[i], frame.beauty[i][0]);
             assert_eq!(a[i], frame.beauty[i][3]);
             assert_eq!(z[i].to_bits(), frame.depth[i].to_bits());
             assert_eq!(id[i], frame.id[i]);
-            let k = frame.lights[2].pixels[i].y;
-            assert!(
-                (key[i] - k).abs() <= 1e-3 * k.max(1e-2),
-                "{} vs {k}",
-                key[i]
-            );
+            assert_eq!(key[i], frame.lights[key_index].pixels[i].y);
         }
     }
 
@@ -694,7 +934,11 @@ mod output {
         let frame = render(&scene, &opts(0)).unwrap();
         let read_back = |c: lightrig_render::ExrCompression| {
             let path = dir.path().join(format!("{c:?}.exr"));
-            lightrig_render::write_exr_with(&frame, &path, c).unwrap();
+            let options = lightrig_render::ExrOptions {
+                compression: c,
+                half: false,
+            };
+            lightrig_render::write_exr_with(&frame, &path, options).unwrap();
             let image = read_exr(&path);
             let channels: Vec<(String, Vec<u32>)> = image
                 .layer_data
@@ -773,6 +1017,7 @@ mod output {
             matches!(err, lightrig_render::RenderError::Output { .. }),
             "{err}"
         );
+        assert_eq!(err.kind(), lightrig_render::ErrorKind::Output);
         assert!(err.to_string().contains("blocked.exr"), "{err}");
         assert_eq!(std::fs::read(blocked.join("keep")).unwrap(), b"old");
         // A folder that does not exist: an error, no panic.
@@ -794,7 +1039,7 @@ mod output {
 
 mod errors {
     use super::*;
-    use lightrig_render::RenderError;
+    use lightrig_render::{ErrorKind, RenderError};
 
     fn err(change: impl Fn(&mut Document)) -> RenderError {
         let mut doc = fig02(32, 24, 1);
@@ -808,21 +1053,25 @@ mod errors {
 
     #[test]
     fn bad_input_is_an_error_naming_the_file_and_key() {
-        let cases: Vec<(RenderError, &[&str])> = vec![
+        let cases: Vec<(RenderError, ErrorKind, &[&str])> = vec![
             (
                 err(|d| d.objects[2].geometry = Geometry::Mesh("missing/cyl.obj".into())),
+                ErrorKind::Mesh,
                 &["scene.rig", "cylinder", "mesh", "missing/cyl.obj"],
             ),
             (
                 err(|d| d.objects[3].material = Some("steel".into())),
+                ErrorKind::Object,
                 &["scene.rig", "cube", "material", "steel"],
             ),
             (
                 err(|d| d.render.width = 0),
+                ErrorKind::Settings,
                 &["scene.rig", "render.width", "no pixels"],
             ),
             (
                 err(|d| d.render.height = 20_000),
+                ErrorKind::Settings,
                 &["render.width/height", "16384"],
             ),
             (
@@ -830,29 +1079,59 @@ mod errors {
                     d.render.width = 16_000;
                     d.render.height = 16_000;
                 }),
+                ErrorKind::Settings,
                 &["pixels in all"],
             ),
-            (err(|d| d.render.spp = 0), &["render.spp"]),
+            (
+                err(|d| d.render.spp = 0),
+                ErrorKind::Settings,
+                &["render.spp"],
+            ),
             (
                 err(|d| d.objects[4].transform.scale = Vec3::new(1.0, 0.0, 1.0)),
+                ErrorKind::Object,
                 &["torus", "singular"],
             ),
             (
                 err(|d| d.lights[0].name = "Z".into()),
+                ErrorKind::Light,
                 &["name = \"Z\"", "reserved"],
             ),
             (
                 err(|d| d.lights[1].name = "fill1".into()),
+                ErrorKind::Light,
                 &["fill1", "two lights"],
             ),
-            (err(|d| d.lights[1].name = "a.b".into()), &["a.b", "`.`"]),
-            (err(|d| d.camera.to = d.camera.from), &["[camera]"]),
+            (
+                err(|d| d.lights[1].name = "a.b".into()),
+                ErrorKind::Light,
+                &["a.b", "`.`"],
+            ),
+            (
+                err(|d| d.camera.to = d.camera.from),
+                ErrorKind::Camera,
+                &["[camera]"],
+            ),
         ];
-        for (e, words) in cases {
+        for (e, kind, words) in cases {
             let text = e.to_string();
+            assert_eq!(e.kind(), kind, "{text}");
             for w in words {
                 assert!(text.contains(w), "`{text}` lacks `{w}`");
             }
+        }
+    }
+
+    /// A document built in code skips the `.rig` reader's check of light
+    /// names; the renderer refuses every name the reader refuses, from the
+    /// same list.
+    #[test]
+    fn every_reserved_layer_name_is_refused() {
+        for name in rig::RESERVED_NAMES {
+            let e = err(|d| d.lights[0].name = name.into());
+            assert!(matches!(e, RenderError::LightName { .. }), "{name}: {e}");
+            assert_eq!(e.kind(), ErrorKind::Light);
+            assert!(e.to_string().contains("reserved"), "{e}");
         }
     }
 }

@@ -1,4 +1,6 @@
-//! Reading files, resolving `include`, and merging tables by name.
+//! Reading files, resolving `include`, and merging tables by name; the
+//! registry of every kind of table ([`TABLES`]), which says what a
+//! top-level key of a file may be.
 //!
 //! Merge rules (documented in `docs/rig-format.md`): the files a document
 //! includes are merged first, in order (each with its own includes first),
@@ -11,7 +13,8 @@
 
 use super::error::{Error, ErrorKind};
 use super::node::{parse_document, FileId, Key, Node, NodeKind, Sources};
-use super::reader::{closest, elsewhere, Arity, TableSpec, TABLES};
+use super::reader::{closest, elsewhere_except, Arity, Entry, RawTable, TableSpec};
+use super::tables;
 use std::collections::HashMap;
 use std::io::Read as _;
 use std::ops::Range;
@@ -23,25 +26,20 @@ const MAX_INCLUDE_DEPTH: usize = 32;
 /// The largest file the reader accepts, in bytes.
 const MAX_FILE_BYTES: u64 = 64 << 20;
 
-/// One key of a merged table, with the file it came from.
-#[derive(Clone, Debug)]
-pub(crate) struct Entry {
-    pub key: Key,
-    pub value: Node,
-    pub file: FileId,
-}
-
-/// A table after merging every layer that defines it.
-#[derive(Clone, Debug)]
-pub(crate) struct RawTable {
-    pub spec: &'static TableSpec,
-    /// The file and header span of its first definition.
-    pub file: FileId,
-    pub header: Range<usize>,
-    /// The `name` of a named table.
-    pub name: Option<String>,
-    pub entries: Vec<Entry>,
-}
+/// Every kind of table, in the order the document is assembled. Adding a
+/// table: a module in `tables/` with a `SPEC` and a reader, a line here,
+/// and a line in `build` (`lib.rs`).
+pub(crate) static TABLES: &[TableSpec] = &[
+    tables::render::SPEC,
+    tables::camera::SPEC,
+    tables::fog::SPEC,
+    tables::material::SPEC,
+    tables::object::SPEC,
+    tables::blocker::SPEC,
+    tables::shadow::SPEC,
+    tables::texture::SPEC,
+    tables::light::SPEC,
+];
 
 /// Reads the root text and everything it includes into merged tables.
 pub(crate) struct Loader {
@@ -227,7 +225,7 @@ impl Loader {
             };
             Some(format!("did you mean `{shown}`?"))
         } else {
-            elsewhere(&key.name).map(|tables| {
+            elsewhere_except(TABLES, &key.name, None).map(|tables| {
                 format!(
                     "`{}` is a key of {tables}: put it under that header",
                     key.name
@@ -266,6 +264,7 @@ impl Loader {
         match existing {
             None => list.push(RawTable {
                 spec,
+                kinds: TABLES,
                 file,
                 header,
                 name,

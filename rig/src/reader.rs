@@ -1,11 +1,13 @@
-//! The table registry and a small reader that takes a table's keys one at
-//! a time, checking each value's type and range, and remembers which keys
-//! it took, so that nothing in the file is silently ignored.
+//! What a kind of table is ([`TableSpec`]), a table after merging
+//! ([`RawTable`]), and a small reader that takes a table's keys one at a
+//! time, checking each value's type and range, and remembers which keys it
+//! took, so that nothing in the file is silently ignored.
+//!
+//! The registry of every kind of table is the loader's (`load::TABLES`):
+//! the tables' readers use this module, so it cannot know them.
 
 use super::error::{Error, ErrorKind};
-use super::load::RawTable;
-use super::node::{FileId, Node, NodeKind, Sources};
-use super::tables;
+use super::node::{FileId, Key as NodeKey, Node, NodeKind, Sources};
 use crate::anim::{Curve, Interpolation, Key};
 use glam::{Vec2, Vec3};
 use std::fmt::Write as _;
@@ -41,20 +43,28 @@ pub(crate) fn supersedes_nothing(_key: &str, _value: &Node) -> &'static [&'stati
     &[]
 }
 
-/// Every kind of table, in the order the document is assembled. Adding a
-/// table: a module in `tables/` with a `SPEC` and a reader, a line here,
-/// and a line in `build` (`rig/mod.rs`).
-pub(crate) static TABLES: &[TableSpec] = &[
-    tables::render::SPEC,
-    tables::camera::SPEC,
-    tables::fog::SPEC,
-    tables::material::SPEC,
-    tables::object::SPEC,
-    tables::blocker::SPEC,
-    tables::shadow::SPEC,
-    tables::texture::SPEC,
-    tables::light::SPEC,
-];
+/// One key of a merged table, with the file it came from.
+#[derive(Clone, Debug)]
+pub(crate) struct Entry {
+    pub key: NodeKey,
+    pub value: Node,
+    pub file: FileId,
+}
+
+/// A table after merging every layer that defines it.
+#[derive(Clone, Debug)]
+pub(crate) struct RawTable {
+    pub spec: &'static TableSpec,
+    /// Every kind of table the document knows (the loader's registry), so
+    /// that an unknown key's help can name the table it belongs to.
+    pub kinds: &'static [TableSpec],
+    /// The file and header span of its first definition.
+    pub file: FileId,
+    pub header: Range<usize>,
+    /// The `name` of a named table.
+    pub name: Option<String>,
+    pub entries: Vec<Entry>,
+}
 
 /// The candidate closest to `word` when it is close enough to be a likely
 /// typo: equal ignoring case; or Jaro-Winkler similarity >= 0.8 with at
@@ -87,20 +97,20 @@ pub(crate) fn closest<'k>(
     best.filter(|&(_, s)| s >= 0.8).map(|(c, _)| c)
 }
 
-/// The tables (as `[render]`, `[[blocker]]`) other than `except` that
-/// accept `key`, joined with "or"; `None` when there are none.
-pub(crate) fn elsewhere_except(key: &str, except: Option<&str>) -> Option<String> {
-    let found: Vec<String> = TABLES
+/// The tables among `kinds` (as `[render]`, `[[blocker]]`) other than
+/// `except` that accept `key`, joined with "or"; `None` when there are
+/// none.
+pub(crate) fn elsewhere_except(
+    kinds: &[TableSpec],
+    key: &str,
+    except: Option<&str>,
+) -> Option<String> {
+    let found: Vec<String> = kinds
         .iter()
         .filter(|s| Some(s.name) != except && key != "name" && s.keys.contains(&key))
         .map(table_label)
         .collect();
     (!found.is_empty()).then(|| found.join(" or "))
-}
-
-/// [`elsewhere_except`] over every table.
-pub(crate) fn elsewhere(key: &str) -> Option<String> {
-    elsewhere_except(key, None)
 }
 
 fn table_label(spec: &TableSpec) -> String {
@@ -533,7 +543,7 @@ impl<'a> Val<'a> {
     /// The `keys` and `interpolation` of a curve table.
     fn curve_table(
         &self,
-        entries: &'a [(super::node::Key, Node)],
+        entries: &'a [(NodeKey, Node)],
     ) -> Result<(Val<'a>, Interpolation), Error> {
         let mut list = None;
         let mut interpolation = Interpolation::default();
@@ -773,7 +783,7 @@ impl<'a> TableReader<'a> {
                 None if key == "include" => Some(
                     "a top-level `include` must come before the first [table] header".to_owned(),
                 ),
-                None => elsewhere_except(key, Some(spec.name)).map(|tables| {
+                None => elsewhere_except(table.kinds, key, Some(spec.name)).map(|tables| {
                     format!("`{key}` is a key of {tables}, not of {}", table_label(spec))
                 }),
             };

@@ -83,6 +83,7 @@
 pub mod camera;
 mod error;
 pub mod fogpass;
+pub mod geometry;
 pub mod mesh;
 pub mod output;
 pub mod packet;
@@ -97,6 +98,7 @@ pub mod visible;
 
 pub use camera::Camera;
 pub use error::{RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
+pub use geometry::Geometry;
 pub use output::{write_exr, write_exr_with, write_png, ExrCompression};
 pub use packet::{PacketRay, PACKET_SIZE};
 pub use render::{

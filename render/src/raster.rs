@@ -13,7 +13,7 @@
 //! origin, where the traced rays start). Only texels whose centre lies
 //! exactly on a silhouette edge can differ from the traced map.
 
-use crate::scene::Scene;
+use crate::geometry::Geometry;
 use glam::{Vec2, Vec3, Vec3A};
 use projector::{Frame, Projection};
 use rayon::prelude::*;
@@ -175,7 +175,12 @@ pub(crate) fn par_bin<T: Send>(
 
 /// The depths (row-major, `size` × `size`, +inf where nothing is hit) of
 /// the objects marked in `casters` seen from `frame`.
-pub(crate) fn depth_map(scene: &Scene, frame: &Frame, size: u32, casters: &[bool]) -> Vec<f32> {
+pub(crate) fn depth_map(
+    geometry: &Geometry,
+    frame: &Frame,
+    size: u32,
+    casters: &[bool],
+) -> Vec<f32> {
     let perspective = frame.projection() == Projection::Perspective;
     let planes = clip_planes(frame, size, perspective);
     // Project every caster triangle, clipped to the region the texels' rays
@@ -208,8 +213,8 @@ pub(crate) fn depth_map(scene: &Scene, frame: &Frame, size: u32, casters: &[bool
             }
         }
     };
-    let tris: Binned<Projected> = par_bin(scene.triangle_count(), 1, bands, |i, out| {
-        let (v, object) = scene.triangle(i);
+    let tris: Binned<Projected> = par_bin(geometry.triangle_count(), 1, bands, |i, out| {
+        let (v, object) = geometry.triangle(i);
         if !casters.get(object as usize).copied().unwrap_or(false) {
             return;
         }

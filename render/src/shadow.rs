@@ -12,7 +12,7 @@
 //! it includes, and how it is computed.
 
 use crate::error::RenderError;
-use crate::scene::Scene;
+use crate::geometry::Geometry;
 use glam::Vec3;
 use lightrig::{LightDesc, Occluder, ShadowDesc, ShadowMethod, ShadowTarget};
 use rayon::prelude::*;
@@ -22,11 +22,12 @@ use shadowmap::DepthMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-/// Which objects cast into a shadow: `casts_shadows` and the shadow's
-/// include/exclude globs over object names.
+/// Which objects (by index in document order) cast into a shadow:
+/// `casts_shadows` and the shadow's include/exclude globs over object names.
 #[must_use]
-pub fn casters(doc: &Document, shadow: &ShadowDesc) -> Vec<bool> {
-    doc.objects
+pub fn casters(geometry: &Geometry, shadow: &ShadowDesc) -> Vec<bool> {
+    geometry
+        .objects()
         .iter()
         .map(|o| {
             o.casts_shadows
@@ -64,7 +65,7 @@ pub struct Shadows {
 /// degenerate, a shapeless light's map has no camera, or a map file is
 /// missing, corrupt or of the wrong size.
 pub fn shadow_pass(
-    scene: &Scene,
+    geometry: &Geometry,
     doc: &Document,
     lights: &[LightDesc],
     file: &str,
@@ -77,7 +78,7 @@ pub fn shadow_pass(
     };
     let mut out = Shadows {
         maps: vec![None; doc.shadows.len()],
-        casters: doc.shadows.iter().map(|s| casters(doc, s)).collect(),
+        casters: doc.shadows.iter().map(|s| casters(geometry, s)).collect(),
         methods: doc.shadows.iter().map(|s| s.method.clone()).collect(),
         pass_time: Duration::ZERO,
     };
@@ -135,11 +136,11 @@ pub fn shadow_pass(
             // camera is a parallel projection along the rays, covering the
             // scene's bounds.
             (None, Some(dir)) => {
-                parallel_camera(&window, dir, scene.bounds()).map_err(|e| err(&shadow.name, e))?
+                parallel_camera(&window, dir, geometry.bounds()).map_err(|e| err(&shadow.name, e))?
             }
             _ => lightrig::shadow_camera(shadow, &window).map_err(|e| err(&shadow.name, e))?,
         };
-        let map = render_map(scene, frame, *resolution, &out.casters[index])
+        let map = render_map(geometry, frame, *resolution, &out.casters[index])
             .map_err(|e| err(&shadow.name, e.to_string()))?;
         if let Some(path) = save {
             map.write_exr(path)
@@ -203,7 +204,7 @@ fn parallel_camera(
 /// # Errors
 /// The shadowmap crate's error for an absurd size.
 pub fn render_map(
-    scene: &Scene,
+    geometry: &Geometry,
     frame: projector::Frame,
     size: u32,
     casters: &[bool],
@@ -211,7 +212,7 @@ pub fn render_map(
     if size == 0 || size > shadowmap::MAX_SIZE {
         return DepthMap::new(frame, size, size, Vec::new());
     }
-    let depths = crate::raster::depth_map(scene, &frame, size, casters);
+    let depths = crate::raster::depth_map(geometry, &frame, size, casters);
     DepthMap::new(frame, size, size, depths)
 }
 
@@ -221,7 +222,7 @@ pub fn render_map(
 /// # Errors
 /// The shadowmap crate's error for an absurd size.
 pub fn trace_map(
-    scene: &Scene,
+    geometry: &Geometry,
     frame: projector::Frame,
     size: u32,
     casters: &[bool],
@@ -253,7 +254,7 @@ pub fn trace_map(
                         return f32::INFINITY;
                     }
                     let unit = dir / len;
-                    match scene.intersect_masked(origin, unit, 0.0, f32::INFINITY, casters) {
+                    match geometry.intersect_masked(origin, unit, 0.0, f32::INFINITY, casters) {
                         Some(hit) => shadowmap::depth_from_hit(&frame, origin + unit * hit.t),
                         None => f32::INFINITY,
                     }
@@ -264,10 +265,11 @@ pub fn trace_map(
     DepthMap::new(frame, size, size, rows.concat())
 }
 
-/// Ray-traced shadows through the scene's BVH: the [`Occluder`] the
+/// Ray-traced shadows through the geometry's BVH: the [`Occluder`] the
 /// renderer hands to the lights.
+#[derive(Clone, Copy)]
 pub struct SceneOccluder<'a> {
-    scene: &'a Scene,
+    geometry: &'a Geometry,
     shadows: &'a Shadows,
     /// Decorrelates the soft-shadow pattern between shading points
     /// (deterministic: derived from the point itself).
@@ -275,11 +277,12 @@ pub struct SceneOccluder<'a> {
 }
 
 impl<'a> SceneOccluder<'a> {
-    /// An occluder over `scene` for `shadows`.
+    /// An occluder over `geometry` (a [`Geometry`], or a
+    /// [`Scene`](crate::Scene), which is one) for `shadows`.
     #[must_use]
-    pub fn new(scene: &'a Scene, shadows: &'a Shadows) -> Self {
+    pub fn new<G: AsRef<Geometry> + ?Sized>(geometry: &'a G, shadows: &'a Shadows) -> Self {
         Self {
-            scene,
+            geometry: geometry.as_ref(),
             shadows,
             salt: 0,
         }
@@ -304,7 +307,7 @@ impl<'a> SceneOccluder<'a> {
             }
             Target::Direction(d) => (-d, f32::INFINITY),
         };
-        self.scene
+        self.geometry
             .occluded_masked(from + dir * bias, dir, dist, casters)
     }
 }

@@ -40,8 +40,8 @@ fn perspective_maps_agree_with_traced_ones() {
     let frame = lightrig::window_frame(key).unwrap();
     let all = vec![true; doc.objects.len()];
     let size = 256;
-    let traced = trace_map(&scene, frame, size, &all).unwrap();
-    let raster = render_map(&scene, frame, size, &all).unwrap();
+    let traced = trace_map(scene.geometry(), frame, size, &all).unwrap();
+    let raster = render_map(scene.geometry(), frame, size, &all).unwrap();
     let (hit, differ) = compare(&traced, &raster, 0.0);
     assert!(
         hit > (size * size / 2) as usize,
@@ -52,8 +52,8 @@ fn perspective_maps_agree_with_traced_ones() {
     let cube = doc.objects.iter().position(|o| o.name == "cube").unwrap();
     let mut no_cube = all.clone();
     no_cube[cube] = false;
-    let traced = trace_map(&scene, frame, size, &no_cube).unwrap();
-    let raster_no_cube = render_map(&scene, frame, size, &no_cube).unwrap();
+    let traced = trace_map(scene.geometry(), frame, size, &no_cube).unwrap();
+    let raster_no_cube = render_map(scene.geometry(), frame, size, &no_cube).unwrap();
     let (hit, differ) = compare(&traced, &raster_no_cube, 0.0);
     assert!(
         differ * 200 < hit,
@@ -79,8 +79,8 @@ fn parallel_maps_agree_with_traced_ones_and_see_behind_the_origin() {
         .unwrap()
         .with_shear(glam::Vec2::new(0.1, 0.0));
     let all = vec![true; doc.objects.len()];
-    let traced = trace_map(&scene, frame, 200, &all).unwrap();
-    let raster = render_map(&scene, frame, 200, &all).unwrap();
+    let traced = trace_map(scene.geometry(), frame, 200, &all).unwrap();
+    let raster = render_map(scene.geometry(), frame, 200, &all).unwrap();
     // The traced rays start 1e4 units back, where f32 keeps about 1e-3 of
     // a unit: the reference itself is only that precise.
     let (hit, differ) = compare(&traced, &raster, 4e-3);
@@ -105,8 +105,8 @@ fn geometry_around_the_apex_is_clipped_before_projection() {
     let hall = doc.lights.iter().find(|l| l.name == "hall").unwrap();
     let frame = lightrig::window_frame(hall).unwrap();
     let all = vec![true; doc.objects.len()];
-    let traced = trace_map(&scene, frame, 256, &all).unwrap();
-    let raster = render_map(&scene, frame, 256, &all).unwrap();
+    let traced = trace_map(scene.geometry(), frame, 256, &all).unwrap();
+    let raster = render_map(scene.geometry(), frame, 256, &all).unwrap();
     let (hit, differ) = compare(&traced, &raster, 0.0);
     assert!(hit > 30_000, "{hit}");
     assert!(differ * 200 < hit, "{differ} of {hit} texels differ");

@@ -152,6 +152,7 @@ fn issue10(blockers: &[BlockerDesc]) -> (Light, tempfile::TempDir) {
             shadows: &shadows,
             maps: &maps,
             images: Some(&cache),
+            shadow_origins: &[],
         },
     )
     .unwrap();

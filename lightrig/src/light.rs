@@ -1215,9 +1215,11 @@ fn shadow_stage(
             })))
         }
         ShadowMethod::Raytraced { .. } => {
-            let target = match &sd.camera {
-                None => rays,
-                Some(c) => {
+            let target = match (res.shadow_origins.get(index).copied().flatten(), &sd.camera) {
+                (Some(ShadowTarget::Point(o)), _) => Source::Point(o),
+                (Some(ShadowTarget::Direction(d)), _) => Source::Direction(d),
+                (None, None) => rays,
+                (None, Some(c)) => {
                     let f = frame_of(c, light)?;
                     match f.projection() {
                         Projection::Perspective => Source::Point(f.origin()),

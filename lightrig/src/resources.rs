@@ -24,6 +24,14 @@ pub struct Resources<'a> {
     /// Where texture images are loaded from, once per file. `None`: a light
     /// that references an image texture is an error.
     pub images: Option<&'a ImageCache>,
+    /// The origin of each ray-traced shadow, by index into `shadows`, as
+    /// the caller resolved it once for every light that names the shadow
+    /// (a shared shadow is one volume of darkness: its camera's origin, or
+    /// against its axis when parallel; else the apex, or the ray
+    /// direction, of the first light with a shape that names it). `None`,
+    /// or a shorter slice: the shadow's camera if it has one, else the
+    /// compiling light's own apex or ray direction.
+    pub shadow_origins: &'a [Option<ShadowTarget>],
 }
 
 impl<'a> Resources<'a> {
@@ -36,6 +44,7 @@ impl<'a> Resources<'a> {
             shadows: &[],
             maps: &[],
             images: None,
+            shadow_origins: &[],
         }
     }
 }

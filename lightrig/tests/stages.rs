@@ -91,6 +91,7 @@ fn compile(
             shadows,
             maps,
             images: Some(cache),
+            shadow_origins: &[],
         },
     )
     .unwrap()
@@ -236,6 +237,7 @@ fn missing_texture_file_names_it() {
             shadows: &[],
             maps: &[],
             images: Some(&cache),
+            shadow_origins: &[],
         },
     )
     .unwrap_err()
@@ -306,7 +308,8 @@ fn shadow_map_translucent_and_colored() {
             textures: &[],
             shadows: &[sd],
             maps: &[],
-            images: None
+            images: None,
+            shadow_origins: &[],
         }
     )
     .is_err());

@@ -136,7 +136,10 @@ impl Scene {
         // loaded once, shared) and shadows.
         let shadows = shadow_pass(&geometry, doc, &light_descs, &file)?;
         let images = ImageCache::new();
-        let resources = doc.resources(&images, &shadows.maps);
+        let resources = lightrig::Resources {
+            shadow_origins: &shadows.origins,
+            ..doc.resources(&images, &shadows.maps)
+        };
         let lights = light_descs
             .iter()
             .map(|l| Light::compile_with(l, &resources))

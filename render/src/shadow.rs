@@ -49,6 +49,13 @@ pub struct Shadows {
     pub casters: Vec<Vec<bool>>,
     /// Per shadow: its method.
     pub methods: Vec<ShadowMethod>,
+    /// Per shadow: the origin of a ray-traced shadow without a camera, the
+    /// apex (or the ray direction, for parallel rays) of its [`owner`], so
+    /// that every light naming it looks toward the same point (`None` for
+    /// map shadows, shadows with a camera, which lightrig places from the
+    /// camera, and unreferenced shadows). Handed to the lights as
+    /// [`lightrig::Resources::shadow_origins`].
+    pub origins: Vec<Option<ShadowTarget>>,
     /// Wall time of the shadow pass (map rendering and loading).
     pub pass_time: Duration,
 }
@@ -56,9 +63,11 @@ pub struct Shadows {
 /// The shadow pass: for every `[[shadow]]` that some enabled light of
 /// `lights` references (the document's lights and those its mesh files
 /// bring), render its map from its camera (by default the window frame of
-/// the first referencing light that has a shape) with only its casters, by
-/// rasterization ([`render_map`]); or read it from its `file`. Writes it to
-/// `save` when asked.
+/// its [`owner`]) with only its casters, by rasterization
+/// ([`render_map`]); or read it from its `file`. Writes it to `save` when
+/// asked. A ray-traced shadow without a camera gets its owner's apex (or
+/// ray direction) as its origin ([`Shadows::origins`]), so that it is one
+/// volume of darkness for every light that names it, as a shared map is.
 ///
 /// # Errors
 /// [`RenderError::Shadow`] naming the file and shadow when a camera is
@@ -80,9 +89,13 @@ pub fn shadow_pass(
         maps: vec![None; doc.shadows.len()],
         casters: doc.shadows.iter().map(|s| casters(geometry, s)).collect(),
         methods: doc.shadows.iter().map(|s| s.method.clone()).collect(),
+        origins: vec![None; doc.shadows.len()],
         pass_time: Duration::ZERO,
     };
     for (index, shadow) in doc.shadows.iter().enumerate() {
+        let Some(first) = owner(shadow, lights) else {
+            continue;
+        };
         let ShadowMethod::Map {
             resolution,
             file: map_file,
@@ -90,21 +103,20 @@ pub fn shadow_pass(
             ..
         } = &shadow.method
         else {
-            continue;
-        };
-        // The default camera is the frame of the first light that
-        // references the shadow, preferring one with a shape (a shapeless
-        // light has no window a map could cover): fills that share a key's
-        // shadow do not take it over by coming first in the file.
-        let referencing = || {
-            lights
-                .iter()
-                .filter(|l| l.enabled && l.shadows.iter().any(|s| s == &shadow.name))
-        };
-        let Some(first) = referencing()
-            .find(|l| l.params.shape.is_some())
-            .or_else(|| referencing().next())
-        else {
+            // Ray traced: one origin for every light that names it. A
+            // placement lightrig rejects is left to the light's own error.
+            if shadow.camera.is_none() {
+                out.origins[index] =
+                    lightrig::window_frame(first)
+                        .ok()
+                        .and_then(|window| match parallel_direction(first, &window) {
+                            Some(dir) => Some(ShadowTarget::Direction(dir)),
+                            None if first.params.rays == lightrig::Rays::Radial => {
+                                Some(ShadowTarget::Point(window.origin()))
+                            }
+                            None => None,
+                        });
+            }
             continue;
         };
         if let Some(path) = map_file {
@@ -135,9 +147,8 @@ pub fn shadow_pass(
             // A light with parallel rays casts parallel shadows: its default
             // camera is a parallel projection along the rays, covering the
             // scene's bounds.
-            (None, Some(dir)) => {
-                parallel_camera(&window, dir, geometry.bounds()).map_err(|e| err(&shadow.name, e))?
-            }
+            (None, Some(dir)) => parallel_camera(&window, dir, geometry.bounds())
+                .map_err(|e| err(&shadow.name, e))?,
             _ => lightrig::shadow_camera(shadow, &window).map_err(|e| err(&shadow.name, e))?,
         };
         let map = render_map(geometry, frame, *resolution, &out.casters[index])
@@ -150,6 +161,25 @@ pub fn shadow_pass(
     }
     out.pass_time = start.elapsed();
     Ok(out)
+}
+
+/// The light that places a `[[shadow]]` without a camera of its own: the
+/// first enabled light of `lights` that names it and has a shape (a
+/// shapeless light has no window a map could cover), else the first that
+/// names it; `None` when no light names it. Its window frame is the map's
+/// camera, its apex (or ray direction) a ray-traced shadow's origin: fills
+/// that share a key's shadow do not take it over by coming first in the
+/// file.
+#[must_use]
+pub fn owner<'a>(shadow: &ShadowDesc, lights: &'a [LightDesc]) -> Option<&'a LightDesc> {
+    let naming = || {
+        lights
+            .iter()
+            .filter(|l| l.enabled && l.shadows.iter().any(|s| s == &shadow.name))
+    };
+    naming()
+        .find(|l| l.params.shape.is_some())
+        .or_else(|| naming().next())
 }
 
 /// The world direction a light's parallel rays travel, `None` for radial

@@ -350,6 +350,7 @@ impl Document {
             shadows: &self.shadows,
             maps,
             images: Some(images),
+            shadow_origins: &[],
         }
     }
 }

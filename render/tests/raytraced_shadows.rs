@@ -1,0 +1,224 @@
+//! Ray-traced shadows (`[[shadow]] method = "raytraced"`) through `.rig`
+//! files (`render/tests/rigs/`), each against a derivation of its own: the
+//! shadow of a card projected by hand from the shadow's origin, the map
+//! method on the same scene, the offset the format documents for `bias`,
+//! and the analytic penumbra of a disk source behind a straight edge.
+//!
+//! The scenes are seen from straight above by an orthographic camera, so a
+//! floor pixel's point is where its centre's camera ray meets y = 0; one
+//! sample per pixel, box filter. Points are classified only when they lie
+//! farther than a margin (two to three pixels) from every predicted shadow
+//! edge, so where inside a pixel its one sample falls does not matter.
+
+use glam::Vec3;
+use lightrig::{ShadowMethod, ShadowTarget};
+use lightrig_render::{Camera, Frame, RenderOptions, Scene};
+use rig::Document;
+use std::path::Path;
+
+fn load(name: &str) -> Document {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/rigs")
+        .join(name);
+    rig::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn scene(doc: &Document) -> Scene {
+    Scene::from_document(doc).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn render(doc: &Document) -> Frame {
+    lightrig_render::render(&scene(doc), &RenderOptions::default()).expect("render")
+}
+
+/// Light `name`'s layer.
+fn layer<'a>(frame: &'a Frame, name: &str) -> &'a [Vec3] {
+    &frame
+        .lights
+        .iter()
+        .find(|l| l.name == name)
+        .unwrap_or_else(|| panic!("no layer {name}"))
+        .pixels
+}
+
+/// The index of object `name` in the document (its `id`).
+fn id(doc: &Document, name: &str) -> f32 {
+    doc.objects.iter().position(|o| o.name == name).unwrap() as f32
+}
+
+/// Every pixel that sees the floor, with the floor point (y = 0) its
+/// centre's camera ray meets.
+fn floor_pixels(doc: &Document, frame: &Frame) -> Vec<(usize, Vec3)> {
+    let camera = Camera::new(&doc.camera, frame.width, frame.height).unwrap();
+    let floor = id(doc, "floor");
+    (0..frame.id.len())
+        .filter(|&i| frame.id[i] == floor)
+        .map(|i| {
+            let (x, y) = (i as u32 % frame.width, i as u32 / frame.width);
+            let ray = camera.ray(x as f32 + 0.5, y as f32 + 0.5);
+            let t = -ray.origin.y / ray.direction.y;
+            (i, ray.origin + ray.direction * t)
+        })
+        .collect()
+}
+
+/// The map method with the documented defaults (`docs/rig-format.md`).
+fn map_method() -> ShadowMethod {
+    ShadowMethod::Map {
+        resolution: 1024,
+        blur: 0.002,
+        samples: 16,
+        bias: 0.02,
+        slope_bias: 1.0,
+        file: None,
+        save: None,
+    }
+}
+
+/// The document with every light's shadows removed.
+fn unshadowed(doc: &Document) -> Document {
+    let mut open = doc.clone();
+    for l in &mut open.lights {
+        l.shadows.clear();
+    }
+    open
+}
+
+/// Where the segment from floor point `p` to `source` crosses the plane
+/// y = `h` (between them), by hand: `p + s (source − p)` with
+/// `s = (h − p.y) / (source.y − p.y)`.
+fn crossing(p: Vec3, source: Vec3, h: f32) -> Vec3 {
+    p + (source - p) * ((h - p.y) / (source.y - p.y))
+}
+
+/// How far, at least, `q` (on the plane of a square card) is from the
+/// card's edges: positive inside the square of half-size `half` around
+/// `centre` (x and z), negative outside.
+fn inside_square(q: Vec3, centre: Vec3, half: f32) -> f32 {
+    (half - (q.x - centre.x).abs()).min(half - (q.z - centre.z).abs())
+}
+
+/// `shared_raytraced.rig`: the key at A and the fill at B share one
+/// ray-traced shadow, which has no camera, so its origin is A (the first
+/// light with a shape that names it; the fill comes first in the file but
+/// has none). A floor point is dark for both lights exactly when the
+/// segment from it to A crosses the card (the card's square, scaled by
+/// 5/3 from A onto the floor); the fill is lit where the card hides B. The
+/// map method on the same shared shadow (its camera is the key's frame,
+/// at A) gives the same layers away from the edges.
+#[test]
+fn a_shared_raytraced_shadow_is_cast_from_its_own_origin_for_every_light() {
+    let doc = load("shared_raytraced.rig");
+    assert!(doc.shadows[0].camera.is_none() && doc.lights[0].params.shape.is_none());
+    let (a, b) = (Vec3::new(-2.0, 5.0, 0.0), Vec3::new(3.0, 4.0, 1.0));
+    let (card, half, h) = (Vec3::new(0.0, 2.0, 0.0), 0.5, 2.0);
+    // The origins lightrig was handed: the key's apex for the shadow.
+    let s = scene(&doc);
+    assert_eq!(s.shadows().origins, vec![Some(ShadowTarget::Point(a))]);
+
+    let traced = render(&doc);
+    let mut mapped_doc = doc.clone();
+    mapped_doc.shadows[0].method = map_method();
+    let mapped = render(&mapped_doc);
+    let open = render(&unshadowed(&doc));
+
+    // A margin of 0.1 world units on the card is at least 0.1 · 5/3 on the
+    // floor: over 3 pixels (160 pixels over 7 units).
+    let margin = 0.1;
+    let (mut in_a, mut in_b, mut outside) = (0, 0, 0);
+    for (i, p) in floor_pixels(&doc, &traced) {
+        let from_a = inside_square(crossing(p, a, h), card, half);
+        let from_b = inside_square(crossing(p, b, h), card, half);
+        let near_edge = from_a.abs() < margin || from_b.abs() < margin;
+        if near_edge {
+            continue;
+        }
+        for light in ["fill", "key"] {
+            let (t, m, o) = (
+                layer(&traced, light)[i],
+                layer(&mapped, light)[i],
+                layer(&open, light)[i],
+            );
+            if from_a > 0.0 {
+                // In the shadow A casts: dark, for both lights, both methods.
+                assert_eq!(t, Vec3::ZERO, "{light} at {p}: traced {t}");
+                assert_eq!(m, Vec3::ZERO, "{light} at {p}: mapped {m}");
+            } else {
+                // Lit (also where the card hides B from the fill): the
+                // unshadowed light exactly (lit points get a factor of
+                // exactly 1), for both methods. (The key's cone does not
+                // reach every floor point; the fill, shapeless, does.)
+                assert!(
+                    light == "key" || o.max_element() > 0.01,
+                    "{light} lights {p}"
+                );
+                assert_eq!(t, o, "{light} at {p}: traced {t}, unshadowed {o}");
+                assert_eq!(m, o, "{light} at {p}: mapped {m}, unshadowed {o}");
+            }
+        }
+        if from_a > 0.0 {
+            in_a += 1;
+        } else if from_b > 0.0 {
+            in_b += 1;
+        } else {
+            outside += 1;
+        }
+    }
+    // Enough pixels of each kind: the visible part of A's shadow (x from
+    // 0.5 to 2.17, beside the card) and of B's (x from -3.5 to -2).
+    assert!(
+        in_a > 300 && in_b > 300 && outside > 5000,
+        "{in_a} {in_b} {outside}"
+    );
+}
+
+/// The rendered layers of the shared scene with the shadow translucent or
+/// colored: in the shadow (away from its edges) each channel is the
+/// unshadowed light times `1 − density · (1 − color)` (the format's
+/// formula), and the same as the map method gives.
+///
+/// Tolerance: away from the edges both methods' visibilities are exactly
+/// 0 or 1 (the map's lookups there compare against depths far from the
+/// bias), so both give the factor by the same formula and the layers agree
+/// to rounding: 1e-6 relative. The hand formula is computed here in f32 by
+/// another association of the same product, so it agrees to 1e-6 too.
+#[test]
+fn translucent_and_colored_raytraced_shadows_match_the_map_method() {
+    let (a, card, h) = (Vec3::new(-2.0, 5.0, 0.0), Vec3::new(0.0, 2.0, 0.0), 2.0);
+    for (density, color) in [
+        (0.6, Vec3::ZERO),
+        (1.0, Vec3::new(1.0, 0.5, 0.2)),
+        (0.7, Vec3::new(0.2, 0.9, 0.4)),
+    ] {
+        let mut doc = load("shared_raytraced.rig");
+        doc.shadows[0].density = density;
+        doc.shadows[0].color = color;
+        let traced = render(&doc);
+        let mut mapped_doc = doc.clone();
+        mapped_doc.shadows[0].method = map_method();
+        let mapped = render(&mapped_doc);
+        let open = render(&unshadowed(&doc));
+        let factor = Vec3::ONE - density * (Vec3::ONE - color);
+        let mut shadowed = 0;
+        for (i, p) in floor_pixels(&doc, &traced) {
+            let from_a = inside_square(crossing(p, a, h), card, 0.5);
+            if from_a.abs() < 0.1 {
+                continue;
+            }
+            for light in ["fill", "key"] {
+                let (t, m, o) = (
+                    layer(&traced, light)[i],
+                    layer(&mapped, light)[i],
+                    layer(&open, light)[i],
+                );
+                let want = if from_a > 0.0 { o * factor } else { o };
+                let close =
+                    |x: Vec3, y: Vec3| (x - y).abs().max_element() <= 1e-6 * y.max_element();
+                assert!(close(t, want), "{light} at {p}: traced {t}, want {want}");
+                assert!(close(m, t), "{light} at {p}: mapped {m}, traced {t}");
+            }
+            shadowed += usize::from(from_a > 0.0);
+        }
+        assert!(shadowed > 300, "{shadowed}");
+    }
+}

@@ -703,9 +703,11 @@ impl Context<'_> {
         let material = scene.material_of(hit.triangle);
         let lights = scene.lights();
         let mut ultraviolet = 0.0;
+        // Shadow rays from the surface start off it along its normal.
+        let surface = occ.with_normal(ng);
         for &l in &scene.objects()[object_index as usize].lights {
             let light = &lights[l as usize];
-            let Some(illumination) = light.illuminate_with(p, &occ) else {
+            let Some(illumination) = light.illuminate_with(p, &surface) else {
                 continue;
             };
             ultraviolet += illumination.ultraviolet;

@@ -297,6 +297,16 @@ pub fn trace_map(
 
 /// Ray-traced shadows through the geometry's BVH: the [`Occluder`] the
 /// renderer hands to the lights.
+///
+/// A query from a point `p` toward a shadow's origin (the target the light
+/// compiled: the shadow camera's origin, or its owner's apex; for parallel
+/// rays, back along the ray direction) is one occlusion ray against the
+/// shadow's casters, or `samples` rays toward points of a disk of
+/// `soft_radius` around the origin. The ray starts `bias` away from `p`:
+/// along the surface's geometric normal, on the side that faces the
+/// origin, when the occluder knows the surface ([`SceneOccluder::with_normal`]),
+/// as the `.rig` format documents; along the ray itself for a point with no
+/// surface (fog samples, probe points).
 #[derive(Clone, Copy)]
 pub struct SceneOccluder<'a> {
     geometry: &'a Geometry,
@@ -304,17 +314,22 @@ pub struct SceneOccluder<'a> {
     /// Decorrelates the soft-shadow pattern between shading points
     /// (deterministic: derived from the point itself).
     salt: u32,
+    /// The unit geometric normal of the surface the queried points lie
+    /// on (either side), `None` for points with no surface.
+    normal: Option<Vec3>,
 }
 
 impl<'a> SceneOccluder<'a> {
     /// An occluder over `geometry` (a [`Geometry`], or a
-    /// [`Scene`](crate::Scene), which is one) for `shadows`.
+    /// [`Scene`](crate::Scene), which is one) for `shadows`, for points
+    /// with no surface (until [`SceneOccluder::with_normal`]).
     #[must_use]
     pub fn new<G: AsRef<Geometry> + ?Sized>(geometry: &'a G, shadows: &'a Shadows) -> Self {
         Self {
             geometry: geometry.as_ref(),
             shadows,
             salt: 0,
+            normal: None,
         }
     }
 
@@ -325,27 +340,58 @@ impl<'a> SceneOccluder<'a> {
         self
     }
 
-    fn blocked(&self, from: Vec3, to: Target, casters: &[bool], bias: f32) -> bool {
+    /// The same occluder for points on a surface with geometric normal
+    /// `normal` (world space, either side, need not be unit; a zero or
+    /// non-finite one means no surface): shadow rays then start `bias`
+    /// along it, on the side facing the shadow's origin.
+    #[must_use]
+    pub fn with_normal(mut self, normal: Vec3) -> Self {
+        self.normal = normal.try_normalize();
+        self
+    }
+
+    /// Whether the casters block the way from `p` to `to`. `lift` is the
+    /// start's offset from `p` (`bias` along the normal, on the origin's
+    /// side); `None` starts `bias` along the ray, as for a point with no
+    /// surface.
+    fn blocked(
+        &self,
+        p: Vec3,
+        to: ShadowTarget,
+        casters: &[bool],
+        bias: f32,
+        lift: Option<Vec3>,
+    ) -> bool {
+        let Some(lift) = lift else {
+            let (dir, dist) = match to {
+                ShadowTarget::Point(o) => {
+                    let d = o - p;
+                    let len = d.length();
+                    if len.is_nan() || len <= bias {
+                        return false;
+                    }
+                    (d / len, len - bias)
+                }
+                ShadowTarget::Direction(d) => (-d, f32::INFINITY),
+            };
+            return self
+                .geometry
+                .occluded_masked(p + dir * bias, dir, dist, casters);
+        };
+        let start = p + lift;
         let (dir, dist) = match to {
-            Target::Point(o) => {
-                let d = o - from;
+            ShadowTarget::Point(o) => {
+                let d = o - start;
                 let len = d.length();
-                if len.is_nan() || len <= bias {
+                if !(len > 0.0) {
                     return false;
                 }
-                (d / len, len - bias)
+                (d / len, len)
             }
-            Target::Direction(d) => (-d, f32::INFINITY),
+            ShadowTarget::Direction(d) => (-d, f32::INFINITY),
         };
-        self.geometry
-            .occluded_masked(from + dir * bias, dir, dist, casters)
+        self.geometry.occluded_masked(start, dir, dist, casters)
     }
-}
-
-#[derive(Clone, Copy)]
-enum Target {
-    Point(Vec3),
-    Direction(Vec3),
 }
 
 impl Occluder for SceneOccluder<'_> {
@@ -359,12 +405,21 @@ impl Occluder for SceneOccluder<'_> {
             return 1.0;
         };
         let casters = &self.shadows.casters[shadow];
-        let target = match target {
-            ShadowTarget::Point(o) => Target::Point(o),
-            ShadowTarget::Direction(d) => Target::Direction(d),
+        // The unit direction toward the origin (its centre, for soft
+        // shadows): the side of the surface the rays start on.
+        let axis = match target {
+            ShadowTarget::Point(o) => (o - p).normalize_or_zero(),
+            ShadowTarget::Direction(d) => -d,
         };
+        let lift = self.normal.map(|n| {
+            if n.dot(axis) < 0.0 {
+                -n * *bias
+            } else {
+                n * *bias
+            }
+        });
         if *soft_radius <= 0.0 || *samples <= 1 {
-            return if self.blocked(p, target, casters, *bias) {
+            return if self.blocked(p, target, casters, *bias, lift) {
                 0.0
             } else {
                 1.0
@@ -375,10 +430,6 @@ impl Occluder for SceneOccluder<'_> {
         // ray directions are spread by the angle it subtends at unit
         // distance). A fixed, point-seeded pattern keeps renders
         // deterministic.
-        let axis = match target {
-            Target::Point(o) => (o - p).normalize_or_zero(),
-            Target::Direction(d) => -d,
-        };
         if axis == Vec3::ZERO {
             return 1.0;
         }
@@ -392,10 +443,12 @@ impl Occluder for SceneOccluder<'_> {
             let phi = std::f32::consts::TAU * b;
             let offset = (u * phi.cos() + v * phi.sin()) * r;
             let t = match target {
-                Target::Point(o) => Target::Point(o + offset),
-                Target::Direction(d) => Target::Direction((d - offset).normalize_or_zero()),
+                ShadowTarget::Point(o) => ShadowTarget::Point(o + offset),
+                ShadowTarget::Direction(d) => {
+                    ShadowTarget::Direction((d - offset).normalize_or_zero())
+                }
             };
-            if !self.blocked(p, t, casters, *bias) {
+            if !self.blocked(p, t, casters, *bias, lift) {
                 lit += 1;
             }
         }

@@ -172,6 +172,58 @@ fn a_shared_raytraced_shadow_is_cast_from_its_own_origin_for_every_light() {
     );
 }
 
+/// `grazing.rig`: `bias` is an offset along the surface normal. A light 4°
+/// above the floor; every shadow ray starts 0.1 (the bias) straight above
+/// its floor point. So the card `low` (at 0.05, below that start) casts no
+/// shadow at all, and `high` (at 0.3) is dark exactly where the segment
+/// from `p + 0.1 y` to the light crosses it. Along the ray, the start would
+/// be only 0.007 above the floor: `low` would shadow the floor beside it
+/// and `high`'s shadow would lie about 1.4 units further along +x.
+#[test]
+fn raytraced_bias_offsets_along_the_normal_on_a_grazing_floor() {
+    let doc = load("grazing.rig");
+    let light = Vec3::new(-59.853_843, 4.185_388, 0.0);
+    let bias = 0.1;
+    let frame = render(&doc);
+    let open = render(&unshadowed(&doc));
+    let (sun, lit) = (layer(&frame, "sun"), layer(&open, "sun"));
+    let (low, high) = (Vec3::new(0.0, 0.05, 0.0), Vec3::new(0.0, 0.3, 3.0));
+    // The crossing moves 0.95 times as far as the floor point (the
+    // segment rises 0.2 of the light's 4.1 before it crosses `high`), so
+    // 0.12 on a card is 0.126 on the floor: 2.5 pixels (20 per unit).
+    let margin = 0.12;
+    let (mut dark, mut lit_count, mut would_be_dark) = (0, 0, 0);
+    for (i, p) in floor_pixels(&doc, &frame) {
+        let start = p + Vec3::Y * bias;
+        let through_high = inside_square(crossing(start, light, high.y), high, 0.5);
+        if through_high.abs() < margin {
+            continue;
+        }
+        assert!(lit[i].max_element() > 0.01, "the sun lights {p}");
+        if through_high > 0.0 {
+            assert_eq!(sun[i], Vec3::ZERO, "{p} is in `high`'s shadow: {}", sun[i]);
+            dark += 1;
+        } else {
+            assert_eq!(sun[i], lit[i], "{p} is lit");
+            lit_count += 1;
+            // Where a start along the ray (0.1 toward the light) would
+            // see a card: beside `low`, and in `high`'s displaced shadow.
+            let along = p + (light - p).normalize() * bias;
+            if inside_square(crossing(along, light, low.y), low, 0.5) > margin
+                || inside_square(crossing(along, light, high.y), high, 0.5) > margin
+            {
+                would_be_dark += 1;
+            }
+        }
+    }
+    assert!(dark > 200, "{dark} pixels in `high`'s shadow");
+    assert!(lit_count > 5000, "{lit_count} lit pixels");
+    assert!(
+        would_be_dark > 400,
+        "{would_be_dark} pixels tell the offsets apart"
+    );
+}
+
 /// The rendered layers of the shared scene with the shadow translucent or
 /// colored: in the shadow (away from its edges) each channel is the
 /// unshadowed light times `1 − density · (1 − color)` (the format's

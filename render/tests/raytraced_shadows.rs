@@ -274,3 +274,83 @@ fn translucent_and_colored_raytraced_shadows_match_the_map_method() {
         assert!(shadowed > 300, "{shadowed}");
     }
 }
+
+/// The share of a disk of radius `r` on the far side of a line at signed
+/// distance `d` from its centre (d > 0: the centre is on the near side):
+/// the circular segment `r² acos(d/r) − d √(r² − d²)` over `π r²`.
+fn segment_share(d: f32, r: f32) -> f32 {
+    let d = f64::from(d.clamp(-r, r));
+    let r = f64::from(r);
+    ((r * r * (d / r).acos() - d * (r * r - d * d).sqrt()) / (std::f64::consts::PI * r * r)) as f32
+}
+
+/// `soft.rig`: a disk of radius R = 0.5 around O = (1, 4, 0), perpendicular
+/// to the direction from the floor point p toward O, behind the card
+/// y = 2, x < 0. The rays from p (started `bias` above it, at p') that the
+/// card stops are those that cross the plane through p' and the card's
+/// edge (the line y = 2, x = 0) on the card's side, so the disk is cut by
+/// that plane's line in the disk's plane: the visible share is a circular
+/// segment (`segment_share`) at the signed distance of O from that line,
+/// `δ / |m⊥|`, where `m` is the plane's unit normal, `δ = m · (O − p')`
+/// and `m⊥` is `m` without its part along the disk's axis.
+///
+/// Tolerance: each lookup counts 256 rays toward a correlated
+/// multi-jittered pattern over the disk (`r = R √a`, `φ = 2π b`), seeded by
+/// the point. Only the samples whose strata (a 16 × 16 grid in (a, b),
+/// which the polar map turns into 16 rings of 16 sectors) the cutting line
+/// crosses can land on either side; a line crosses each ring at most twice
+/// and at most 16 + 2 sector boundaries, so at most about 3 · 16 = 48 of
+/// the 256 strata, each off by 0 or ±1/256 with an independent jitter: a
+/// standard deviation σ of at most √48 / (2 · 256) ≈ 0.014. We allow 4σ =
+/// 0.055 at each point, and σ itself for the root-mean-square error over
+/// the points inside the penumbra (their patterns are independent, so the
+/// RMS estimates the true deviation, which is below the bound): that
+/// catches a systematic error the single points could hide (a disk 10 %
+/// too wide gives an RMS of 0.021 here).
+#[test]
+fn soft_raytraced_shadows_follow_the_analytic_penumbra_of_a_disk() {
+    let doc = load("soft.rig");
+    let s = scene(&doc);
+    let (origin, radius, bias) = (Vec3::new(1.0, 4.0, 0.0), 0.5, 1e-4);
+    let lamp = &s.lights()[0];
+    let occluder = s.occluder().with_normal(Vec3::Y);
+    let edge = (Vec3::new(0.0, 2.0, 0.0), Vec3::Z);
+    let (mut n, mut squares) = (0, 0.0f32);
+    let mut seen = (false, false);
+    for k in 0..25 {
+        // Across the penumbra and a little beyond (x from -1.7 to -0.3),
+        // at a z off the axis so that the disk is tilted.
+        let p = Vec3::new(-1.7 + 1.4 * k as f32 / 24.0, 0.0, 0.3);
+        let start = p + Vec3::Y * bias;
+        let axis = (origin - start).normalize();
+        let m = (edge.0 - start).cross(edge.1).normalize();
+        let delta = m.dot(origin - start);
+        let m_perp = m - axis * m.dot(axis);
+        let d = delta / m_perp.length();
+        // Which side is the lit one: O itself is seen past the edge when
+        // the segment from p' to O crosses y = 2 at x >= 0.
+        let o_visible = crossing(start, origin, 2.0).x >= 0.0;
+        let expected = if o_visible {
+            1.0 - segment_share(d.abs(), radius)
+        } else {
+            segment_share(d.abs(), radius)
+        };
+        let got = lamp.probe_with(p, &occluder).factors.shadow;
+        assert!(got.x == got.y && got.y == got.z, "{got}");
+        let err = got.x - expected;
+        assert!(
+            err.abs() <= 0.055,
+            "at {p}: {} rendered, {expected} analytic",
+            got.x
+        );
+        if expected > 0.0 && expected < 1.0 {
+            squares += err * err;
+            n += 1;
+        }
+        seen.0 |= expected > 0.2 && expected < 0.8;
+        seen.1 |= expected == 0.0 || expected == 1.0;
+    }
+    assert!(seen.0 && seen.1 && n >= 15, "the points cross the penumbra");
+    let rms = (squares / n as f32).sqrt();
+    assert!(rms <= 0.014, "RMS error {rms} over {n} points");
+}

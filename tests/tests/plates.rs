@@ -11,6 +11,7 @@
 //! its surface light plus its fog).
 #![allow(clippy::needless_range_loop)] // pixel loops index several layers in step
 
+use glam::Vec3;
 use lightrig::{ShadowMethod, TextureKind};
 
 use render::{Frame, RenderOptions, Scene};
@@ -91,6 +92,49 @@ fn light<'a>(doc: &'a mut Document, name: &str) -> &'a mut lightrig::LightDesc {
         .iter_mut()
         .find(|l| l.name == name)
         .unwrap_or_else(|| panic!("no light {name}"))
+}
+
+/// Where the ray from `from` through `through` first meets one of the
+/// spheres `(name, centre, radius)` beyond `through`: the point and the
+/// sphere's name, by the quadratic of |o + t d − c| = r.
+fn first_sphere<'a>(
+    from: Vec3,
+    through: Vec3,
+    spheres: &[(&'a str, Vec3, f32)],
+) -> Option<(Vec3, &'a str)> {
+    let d = (through - from).normalize();
+    spheres
+        .iter()
+        .filter_map(|&(name, c, r)| {
+            let oc = through - c;
+            let b = oc.dot(d);
+            let disc = b * b - (oc.dot(oc) - r * r);
+            let t = -b - disc.sqrt();
+            (disc >= 0.0 && t > 0.0).then_some((t, name))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(t, name)| (through + d * t, name))
+}
+
+/// The pixel (index into a frame's buffers) where world point `p` appears
+/// through the document's camera, by the camera's projection.
+fn pixel_of(doc: &Document, p: Vec3) -> usize {
+    let (w, h) = (doc.render.width, doc.render.height);
+    let camera = render::Camera::new(&doc.camera, w, h).expect("camera");
+    let (x, y) = camera.project(p).expect("in front of the camera");
+    assert!(
+        x >= 0.0 && y >= 0.0 && x < w as f32 && y < h as f32,
+        "{p} is outside the image: ({x}, {y})"
+    );
+    y as usize * w as usize + x as usize
+}
+
+/// The origin (`from`) of a light's or a shadow camera's placement.
+fn origin_of(placement: &lightrig::Placement) -> Vec3 {
+    match placement {
+        lightrig::Placement::LookAt { from, .. } => *from,
+        lightrig::Placement::Matrix(m) => m.w_axis.truncate(),
+    }
 }
 
 #[test]
@@ -368,10 +412,6 @@ fn plate4_fog_only_beam_with_cutoff_and_fluorescent_shirt() {
 #[test]
 fn plate5_cheated_x_misses_the_eyes_and_blockers_darken_the_background() {
     let doc = load("plate5.rig", 192, 144);
-    assert!(
-        doc.shadows[0].camera.is_some(),
-        "the shadow's camera is cheated"
-    );
     let frame = render(&doc);
     let key = layer(&frame, "key");
     let mut open = doc.clone();
@@ -380,6 +420,57 @@ fn plate5_cheated_x_misses_the_eyes_and_blockers_darken_the_background() {
     let unshadowed = layer(&open_frame, "key");
 
     let kept = |i: usize| key[i] / unshadowed[i].max(1e-6);
+    // The cheat, by hand: both slats are centred on (-0.9, 2.015, 1.38),
+    // so that is where the X crosses. Cast from the shadow's own camera
+    // (its `from`) onto the face (head, nose and eyes: spheres from the
+    // file), the crossing lands where the key is in shadow; cast from the
+    // key's apex, it would land elsewhere, where the cheated render is lit,
+    // and the same shadow without its camera (the key's own frame) puts it
+    // there instead.
+    let slats = Vec3::new(-0.9, 2.015, 1.38);
+    let face = [
+        ("head", Vec3::new(0.0, 1.22, 0.0), 0.36),
+        ("nose", Vec3::new(0.0, 1.26, 0.36), 0.05),
+        ("eye_l", Vec3::new(-0.11, 1.36, 0.315), 0.045),
+        ("eye_r", Vec3::new(0.11, 1.36, 0.315), 0.045),
+    ];
+    let camera = origin_of(&doc.shadows[0].camera.as_ref().expect("cheated").placement);
+    let apex = origin_of(&doc.lights[0].params.placement);
+    let (cheated, on) = first_sphere(camera, slats, &face).expect("the X falls on the face");
+    let (honest, on_honest) = first_sphere(apex, slats, &face).expect("on the face");
+    let (at, at_honest) = (pixel_of(&doc, cheated), pixel_of(&doc, honest));
+    let ids = |n: &str| doc.objects.iter().position(|o| o.name == n).unwrap() as f32;
+    assert_eq!(frame.id[at], ids(on), "the crossing's pixel sees the {on}");
+    assert_eq!(frame.id[at_honest], ids(on_honest));
+    let apart = |a: usize, b: usize| {
+        let w = frame.width as i64;
+        let (a, b) = (a as i64, b as i64);
+        (a % w - b % w).abs().max((a / w - b / w).abs())
+    };
+    assert!(
+        apart(at, at_honest) >= 8,
+        "{cheated} and {honest} are apart"
+    );
+    assert!(
+        kept(at) < 0.5,
+        "the cheated crossing is shadowed: {}",
+        kept(at)
+    );
+    assert!(
+        kept(at_honest) > 0.9,
+        "the apex's crossing is lit: {}",
+        kept(at_honest)
+    );
+    let mut uncheated = doc.clone();
+    uncheated.shadows[0].camera = None;
+    let from_apex = render(&uncheated);
+    let kept_apex = |i: usize| layer(&from_apex, "key")[i] / unshadowed[i].max(1e-6);
+    assert!(
+        kept_apex(at_honest) < 0.5,
+        "from the apex: {}",
+        kept_apex(at_honest)
+    );
+    assert!(kept_apex(at) > 0.9, "from the apex: {}", kept_apex(at));
     let eyes = pixels_of(&doc, &frame, |n| n.starts_with("eye_"));
     let mouth = pixels_of(&doc, &frame, |n| n == "mouth");
     assert!(
@@ -487,10 +578,66 @@ fn plate6_animated_rain_grazing_desk_light_and_character_only_rim() {
         }
     }
     assert!(character.iter().any(|&i| rim[i] > 0.01));
-    assert!(
-        f1.shadows[0].camera.is_some(),
-        "the character's shadow is cheated"
+
+    // The cheat, by hand: the head (a sphere at (0, 1.63, -0.4)) cast from
+    // the shadow's own camera falls on the wall (the plane z = -1.6) up and
+    // to the left, where the key is in shadow; from the key's apex it would
+    // fall lower and nearer the character, where the cheated render is lit
+    // (and the same shadow without its camera darkens it instead). The
+    // projection of a sphere's centre lies inside its shadow, by at least
+    // its radius times the magnification (here over 0.2 units, 4 pixels).
+    let doc = load_at("plate6.rig", Some(1.0), 160, 120);
+    let head = Vec3::new(0.0, 1.63, -0.4);
+    let on_wall = |from: Vec3| {
+        let p = from + (head - from) * ((-1.6 - from.z) / (head.z - from.z));
+        assert!(p.y > 0.0 && p.x.abs() < 7.0, "{p} is on the wall");
+        // Not on the desk first: where the ray drops to the desk's top
+        // (y = 0.8), it is already behind it (the desk ends at z = -1.2).
+        let top = from + (head - from) * ((0.8 - from.y) / (head.y - from.y));
+        assert!(p.y > 0.8 || top.z < -1.2, "{top} is not on the desk");
+        p
+    };
+    let camera = origin_of(&doc.shadows[0].camera.as_ref().expect("cheated").placement);
+    let apex = origin_of(
+        &doc.lights
+            .iter()
+            .find(|l| l.name == "key")
+            .unwrap()
+            .params
+            .placement,
     );
+    let (cheated, honest) = (on_wall(camera), on_wall(apex));
+    let (at, at_honest) = (pixel_of(&doc, cheated), pixel_of(&doc, honest));
+    let frame = render(&doc);
+    let mut open = doc.clone();
+    light(&mut open, "key").shadows.clear();
+    let unshadowed = layer(&render(&open), "key");
+    let mut uncheated = doc.clone();
+    uncheated.shadows[0].camera = None;
+    let from_apex = layer(&render(&uncheated), "key");
+    let key = layer(&frame, "key");
+    let wall = doc.objects.iter().position(|o| o.name == "wall").unwrap() as f32;
+    for i in [at, at_honest] {
+        assert_eq!(frame.id[i], wall, "pixel {i} sees the wall");
+        assert!(unshadowed[i] > 0.01, "the key lights pixel {i}");
+    }
+    let kept = |l: &[f32], i: usize| l[i] / unshadowed[i];
+    assert!(
+        kept(&key, at) < 0.5,
+        "cheated shadow at {cheated}: {}",
+        kept(&key, at)
+    );
+    assert!(
+        kept(&key, at_honest) > 0.9,
+        "lit at {honest}: {}",
+        kept(&key, at_honest)
+    );
+    assert!(
+        kept(&from_apex, at_honest) < 0.5,
+        "{}",
+        kept(&from_apex, at_honest)
+    );
+    assert!(kept(&from_apex, at) > 0.9, "{}", kept(&from_apex, at));
 }
 
 /// The door: the hall light on the back wall grows as the door opens,

@@ -383,7 +383,7 @@ impl<'a> SceneOccluder<'a> {
             ShadowTarget::Point(o) => {
                 let d = o - start;
                 let len = d.length();
-                if !(len > 0.0) {
+                if len.is_nan() || len <= 0.0 {
                     return false;
                 }
                 (d / len, len)

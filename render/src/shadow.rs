@@ -12,7 +12,7 @@
 //! it includes, and how it is computed.
 
 use crate::error::RenderError;
-use crate::scene::Scene;
+use crate::geometry::Geometry;
 use glam::Vec3;
 use lightrig::{LightDesc, Occluder, ShadowDesc, ShadowMethod, ShadowTarget};
 use rayon::prelude::*;
@@ -22,11 +22,12 @@ use shadowmap::DepthMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-/// Which objects cast into a shadow: `casts_shadows` and the shadow's
-/// include/exclude globs over object names.
+/// Which objects (by index in document order) cast into a shadow:
+/// `casts_shadows` and the shadow's include/exclude globs over object names.
 #[must_use]
-pub fn casters(doc: &Document, shadow: &ShadowDesc) -> Vec<bool> {
-    doc.objects
+pub fn casters(geometry: &Geometry, shadow: &ShadowDesc) -> Vec<bool> {
+    geometry
+        .objects()
         .iter()
         .map(|o| {
             o.casts_shadows
@@ -48,6 +49,13 @@ pub struct Shadows {
     pub casters: Vec<Vec<bool>>,
     /// Per shadow: its method.
     pub methods: Vec<ShadowMethod>,
+    /// Per shadow: the origin of a ray-traced shadow without a camera, the
+    /// apex (or the ray direction, for parallel rays) of its [`owner`], so
+    /// that every light naming it looks toward the same point (`None` for
+    /// map shadows, shadows with a camera, which lightrig places from the
+    /// camera, and unreferenced shadows). Handed to the lights as
+    /// [`lightrig::Resources::shadow_origins`].
+    pub origins: Vec<Option<ShadowTarget>>,
     /// Wall time of the shadow pass (map rendering and loading).
     pub pass_time: Duration,
 }
@@ -55,16 +63,18 @@ pub struct Shadows {
 /// The shadow pass: for every `[[shadow]]` that some enabled light of
 /// `lights` references (the document's lights and those its mesh files
 /// bring), render its map from its camera (by default the window frame of
-/// the first referencing light that has a shape) with only its casters, by
-/// rasterization ([`render_map`]); or read it from its `file`. Writes it to
-/// `save` when asked.
+/// its [`owner`]) with only its casters, by rasterization
+/// ([`render_map`]); or read it from its `file`. Writes it to `save` when
+/// asked. A ray-traced shadow without a camera gets its owner's apex (or
+/// ray direction) as its origin ([`Shadows::origins`]), so that it is one
+/// volume of darkness for every light that names it, as a shared map is.
 ///
 /// # Errors
 /// [`RenderError::Shadow`] naming the file and shadow when a camera is
 /// degenerate, a shapeless light's map has no camera, or a map file is
 /// missing, corrupt or of the wrong size.
 pub fn shadow_pass(
-    scene: &Scene,
+    geometry: &Geometry,
     doc: &Document,
     lights: &[LightDesc],
     file: &str,
@@ -77,11 +87,15 @@ pub fn shadow_pass(
     };
     let mut out = Shadows {
         maps: vec![None; doc.shadows.len()],
-        casters: doc.shadows.iter().map(|s| casters(doc, s)).collect(),
+        casters: doc.shadows.iter().map(|s| casters(geometry, s)).collect(),
         methods: doc.shadows.iter().map(|s| s.method.clone()).collect(),
+        origins: vec![None; doc.shadows.len()],
         pass_time: Duration::ZERO,
     };
     for (index, shadow) in doc.shadows.iter().enumerate() {
+        let Some(first) = owner(shadow, lights) else {
+            continue;
+        };
         let ShadowMethod::Map {
             resolution,
             file: map_file,
@@ -89,21 +103,20 @@ pub fn shadow_pass(
             ..
         } = &shadow.method
         else {
-            continue;
-        };
-        // The default camera is the frame of the first light that
-        // references the shadow, preferring one with a shape (a shapeless
-        // light has no window a map could cover): fills that share a key's
-        // shadow do not take it over by coming first in the file.
-        let referencing = || {
-            lights
-                .iter()
-                .filter(|l| l.enabled && l.shadows.iter().any(|s| s == &shadow.name))
-        };
-        let Some(first) = referencing()
-            .find(|l| l.params.shape.is_some())
-            .or_else(|| referencing().next())
-        else {
+            // Ray traced: one origin for every light that names it. A
+            // placement lightrig rejects is left to the light's own error.
+            if shadow.camera.is_none() {
+                out.origins[index] =
+                    lightrig::window_frame(first)
+                        .ok()
+                        .and_then(|window| match parallel_direction(first, &window) {
+                            Some(dir) => Some(ShadowTarget::Direction(dir)),
+                            None if first.params.rays == lightrig::Rays::Radial => {
+                                Some(ShadowTarget::Point(window.origin()))
+                            }
+                            None => None,
+                        });
+            }
             continue;
         };
         if let Some(path) = map_file {
@@ -134,12 +147,11 @@ pub fn shadow_pass(
             // A light with parallel rays casts parallel shadows: its default
             // camera is a parallel projection along the rays, covering the
             // scene's bounds.
-            (None, Some(dir)) => {
-                parallel_camera(&window, dir, scene.bounds()).map_err(|e| err(&shadow.name, e))?
-            }
+            (None, Some(dir)) => parallel_camera(&window, dir, geometry.bounds())
+                .map_err(|e| err(&shadow.name, e))?,
             _ => lightrig::shadow_camera(shadow, &window).map_err(|e| err(&shadow.name, e))?,
         };
-        let map = render_map(scene, frame, *resolution, &out.casters[index])
+        let map = render_map(geometry, frame, *resolution, &out.casters[index])
             .map_err(|e| err(&shadow.name, e.to_string()))?;
         if let Some(path) = save {
             map.write_exr(path)
@@ -149,6 +161,25 @@ pub fn shadow_pass(
     }
     out.pass_time = start.elapsed();
     Ok(out)
+}
+
+/// The light that places a `[[shadow]]` without a camera of its own: the
+/// first enabled light of `lights` that names it and has a shape (a
+/// shapeless light has no window a map could cover), else the first that
+/// names it; `None` when no light names it. Its window frame is the map's
+/// camera, its apex (or ray direction) a ray-traced shadow's origin: fills
+/// that share a key's shadow do not take it over by coming first in the
+/// file.
+#[must_use]
+pub fn owner<'a>(shadow: &ShadowDesc, lights: &'a [LightDesc]) -> Option<&'a LightDesc> {
+    let naming = || {
+        lights
+            .iter()
+            .filter(|l| l.enabled && l.shadows.iter().any(|s| s == &shadow.name))
+    };
+    naming()
+        .find(|l| l.params.shape.is_some())
+        .or_else(|| naming().next())
 }
 
 /// The world direction a light's parallel rays travel, `None` for radial
@@ -203,7 +234,7 @@ fn parallel_camera(
 /// # Errors
 /// The shadowmap crate's error for an absurd size.
 pub fn render_map(
-    scene: &Scene,
+    geometry: &Geometry,
     frame: projector::Frame,
     size: u32,
     casters: &[bool],
@@ -211,7 +242,7 @@ pub fn render_map(
     if size == 0 || size > shadowmap::MAX_SIZE {
         return DepthMap::new(frame, size, size, Vec::new());
     }
-    let depths = crate::raster::depth_map(scene, &frame, size, casters);
+    let depths = crate::raster::depth_map(geometry, &frame, size, casters);
     DepthMap::new(frame, size, size, depths)
 }
 
@@ -221,7 +252,7 @@ pub fn render_map(
 /// # Errors
 /// The shadowmap crate's error for an absurd size.
 pub fn trace_map(
-    scene: &Scene,
+    geometry: &Geometry,
     frame: projector::Frame,
     size: u32,
     casters: &[bool],
@@ -253,7 +284,7 @@ pub fn trace_map(
                         return f32::INFINITY;
                     }
                     let unit = dir / len;
-                    match scene.intersect_masked(origin, unit, 0.0, f32::INFINITY, casters) {
+                    match geometry.intersect_masked(origin, unit, 0.0, f32::INFINITY, casters) {
                         Some(hit) => shadowmap::depth_from_hit(&frame, origin + unit * hit.t),
                         None => f32::INFINITY,
                     }
@@ -264,24 +295,41 @@ pub fn trace_map(
     DepthMap::new(frame, size, size, rows.concat())
 }
 
-/// Ray-traced shadows through the scene's BVH: the [`Occluder`] the
+/// Ray-traced shadows through the geometry's BVH: the [`Occluder`] the
 /// renderer hands to the lights.
+///
+/// A query from a point `p` toward a shadow's origin (the target the light
+/// compiled: the shadow camera's origin, or its owner's apex; for parallel
+/// rays, back along the ray direction) is one occlusion ray against the
+/// shadow's casters, or `samples` rays toward points of a disk of
+/// `soft_radius` around the origin. The ray starts `bias` away from `p`:
+/// along the surface's geometric normal, on the side that faces the
+/// origin, when the occluder knows the surface ([`SceneOccluder::with_normal`]),
+/// as the `.rig` format documents; along the ray itself for a point with no
+/// surface (fog samples, probe points).
+#[derive(Clone, Copy)]
 pub struct SceneOccluder<'a> {
-    scene: &'a Scene,
+    geometry: &'a Geometry,
     shadows: &'a Shadows,
     /// Decorrelates the soft-shadow pattern between shading points
     /// (deterministic: derived from the point itself).
     salt: u32,
+    /// The unit geometric normal of the surface the queried points lie
+    /// on (either side), `None` for points with no surface.
+    normal: Option<Vec3>,
 }
 
 impl<'a> SceneOccluder<'a> {
-    /// An occluder over `scene` for `shadows`.
+    /// An occluder over `geometry` (a [`Geometry`], or a
+    /// [`Scene`](crate::Scene), which is one) for `shadows`, for points
+    /// with no surface (until [`SceneOccluder::with_normal`]).
     #[must_use]
-    pub fn new(scene: &'a Scene, shadows: &'a Shadows) -> Self {
+    pub fn new<G: AsRef<Geometry> + ?Sized>(geometry: &'a G, shadows: &'a Shadows) -> Self {
         Self {
-            scene,
+            geometry: geometry.as_ref(),
             shadows,
             salt: 0,
+            normal: None,
         }
     }
 
@@ -292,27 +340,58 @@ impl<'a> SceneOccluder<'a> {
         self
     }
 
-    fn blocked(&self, from: Vec3, to: Target, casters: &[bool], bias: f32) -> bool {
+    /// The same occluder for points on a surface with geometric normal
+    /// `normal` (world space, either side, need not be unit; a zero or
+    /// non-finite one means no surface): shadow rays then start `bias`
+    /// along it, on the side facing the shadow's origin.
+    #[must_use]
+    pub fn with_normal(mut self, normal: Vec3) -> Self {
+        self.normal = normal.try_normalize();
+        self
+    }
+
+    /// Whether the casters block the way from `p` to `to`. `lift` is the
+    /// start's offset from `p` (`bias` along the normal, on the origin's
+    /// side); `None` starts `bias` along the ray, as for a point with no
+    /// surface.
+    fn blocked(
+        &self,
+        p: Vec3,
+        to: ShadowTarget,
+        casters: &[bool],
+        bias: f32,
+        lift: Option<Vec3>,
+    ) -> bool {
+        let Some(lift) = lift else {
+            let (dir, dist) = match to {
+                ShadowTarget::Point(o) => {
+                    let d = o - p;
+                    let len = d.length();
+                    if len.is_nan() || len <= bias {
+                        return false;
+                    }
+                    (d / len, len - bias)
+                }
+                ShadowTarget::Direction(d) => (-d, f32::INFINITY),
+            };
+            return self
+                .geometry
+                .occluded_masked(p + dir * bias, dir, dist, casters);
+        };
+        let start = p + lift;
         let (dir, dist) = match to {
-            Target::Point(o) => {
-                let d = o - from;
+            ShadowTarget::Point(o) => {
+                let d = o - start;
                 let len = d.length();
-                if len.is_nan() || len <= bias {
+                if len.is_nan() || len <= 0.0 {
                     return false;
                 }
-                (d / len, len - bias)
+                (d / len, len)
             }
-            Target::Direction(d) => (-d, f32::INFINITY),
+            ShadowTarget::Direction(d) => (-d, f32::INFINITY),
         };
-        self.scene
-            .occluded_masked(from + dir * bias, dir, dist, casters)
+        self.geometry.occluded_masked(start, dir, dist, casters)
     }
-}
-
-#[derive(Clone, Copy)]
-enum Target {
-    Point(Vec3),
-    Direction(Vec3),
 }
 
 impl Occluder for SceneOccluder<'_> {
@@ -326,12 +405,21 @@ impl Occluder for SceneOccluder<'_> {
             return 1.0;
         };
         let casters = &self.shadows.casters[shadow];
-        let target = match target {
-            ShadowTarget::Point(o) => Target::Point(o),
-            ShadowTarget::Direction(d) => Target::Direction(d),
+        // The unit direction toward the origin (its centre, for soft
+        // shadows): the side of the surface the rays start on.
+        let axis = match target {
+            ShadowTarget::Point(o) => (o - p).normalize_or_zero(),
+            ShadowTarget::Direction(d) => -d,
         };
+        let lift = self.normal.map(|n| {
+            if n.dot(axis) < 0.0 {
+                -n * *bias
+            } else {
+                n * *bias
+            }
+        });
         if *soft_radius <= 0.0 || *samples <= 1 {
-            return if self.blocked(p, target, casters, *bias) {
+            return if self.blocked(p, target, casters, *bias, lift) {
                 0.0
             } else {
                 1.0
@@ -342,10 +430,6 @@ impl Occluder for SceneOccluder<'_> {
         // ray directions are spread by the angle it subtends at unit
         // distance). A fixed, point-seeded pattern keeps renders
         // deterministic.
-        let axis = match target {
-            Target::Point(o) => (o - p).normalize_or_zero(),
-            Target::Direction(d) => -d,
-        };
         if axis == Vec3::ZERO {
             return 1.0;
         }
@@ -359,10 +443,12 @@ impl Occluder for SceneOccluder<'_> {
             let phi = std::f32::consts::TAU * b;
             let offset = (u * phi.cos() + v * phi.sin()) * r;
             let t = match target {
-                Target::Point(o) => Target::Point(o + offset),
-                Target::Direction(d) => Target::Direction((d - offset).normalize_or_zero()),
+                ShadowTarget::Point(o) => ShadowTarget::Point(o + offset),
+                ShadowTarget::Direction(d) => {
+                    ShadowTarget::Direction((d - offset).normalize_or_zero())
+                }
             };
-            if !self.blocked(p, t, casters, *bias) {
+            if !self.blocked(p, t, casters, *bias, lift) {
                 lit += 1;
             }
         }

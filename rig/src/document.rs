@@ -401,6 +401,7 @@ impl Document {
             shadows: &self.shadows,
             maps,
             images: Some(images),
+            shadow_origins: &[],
         }
     }
 }

@@ -28,27 +28,8 @@ fn rig_modules_import_in_no_circle() {
 }
 
 #[test]
-#[ignore = "until the scene/shadow/raster circle is broken (issue 15)"]
 fn render_modules_import_in_no_circle() {
     assert_no_circle("render");
-}
-
-/// The render crate's only circle today is the one issue 15 gives to the
-/// scene/shadow/raster restructuring; everything else (`render.rs` ↔
-/// `visible.rs` included) is already one-way. Remove this test with the
-/// `#[ignore]` above when that change lands.
-#[test]
-fn render_has_no_circle_but_scene_shadow_raster() {
-    let graph = Graph::of_crate(&workspace().join("render/src"));
-    let allowed: BTreeSet<&str> = ["scene.rs", "shadow.rs", "raster.rs"].into();
-    for circle in graph.circles() {
-        let files: BTreeSet<&str> = circle.iter().map(|m| graph.file(m)).collect();
-        assert!(
-            files.is_subset(&allowed),
-            "an import circle besides scene/shadow/raster:\n{}",
-            graph.describe(&circle)
-        );
-    }
 }
 
 fn workspace() -> PathBuf {

@@ -389,6 +389,12 @@ impl Document {
     /// What the document's lights may reference (its blockers, textures and
     /// shadows), with these depth maps (by index into [`Document::shadows`])
     /// and this image cache: the argument of [`lightrig::Light::compile_with`].
+    ///
+    /// No shadow origins are given ([`lightrig::Resources::shadow_origins`]
+    /// is empty), so a ray-traced shadow without a camera of its own is
+    /// traced toward each light's own apex. A renderer that shares such a
+    /// shadow among lights as one volume of darkness fills in the origin of
+    /// each shadow's owner, as `lightrig-render`'s scene does.
     #[must_use]
     pub fn resources<'a>(
         &'a self,

@@ -78,9 +78,9 @@
 //! ```
 #![deny(missing_docs)]
 
-pub mod light;
-pub mod params;
-pub mod resources;
+mod light;
+mod params;
+mod resources;
 
 pub use light::{
     shadow_camera, window_frame, Factors, Illumination, IlluminationLanes, Light, LightError,

@@ -44,34 +44,12 @@ impl Default for Placement {
     }
 }
 
-/// Widths of the soft edge zone on each side of a superellipse, named from
-/// the light's (or card's) point of view: `left` is +x, `right` is −x, `top`
-/// is +y, `bottom` is −y. Same units as the radii they extend. All >= 0.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct SideEdges {
-    /// Edge on the +x side.
-    pub left: f32,
-    /// Edge on the −x side.
-    pub right: f32,
-    /// Edge on the +y side.
-    pub top: f32,
-    /// Edge on the −y side.
-    pub bottom: f32,
-}
-
-impl SideEdges {
-    /// The same `width_edge` on left and right and `height_edge` on top and
-    /// bottom.
-    #[must_use]
-    pub fn symmetric(width_edge: f32, height_edge: f32) -> Self {
-        Self {
-            left: width_edge,
-            right: width_edge,
-            top: height_edge,
-            bottom: height_edge,
-        }
-    }
-}
+/// Widths of the soft edge zone on each side of a superellipse: the
+/// `superellipse` crate's [`Edges`](superellipse::Edges), named for the
+/// light's sides (`left` is +x, `right` −x, `top` +y, `bottom` −y, from
+/// the light's or the card's point of view). Same units as the radii they
+/// extend; all >= 0.
+pub use superellipse::Edges as SideEdges;
 
 /// The light's cross-section (section 2.2): a superellipse on the plane
 /// z = 1 of light space, swept into a pyramid (or a truncated pyramid from a

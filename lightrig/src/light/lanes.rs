@@ -1,18 +1,21 @@
 //! [`Light::illuminate_lanes`]: the compiled stages at [`LANES`] points at
-//! once, stage by stage, with the arithmetic of [`Light::illuminate_with`]
-//! (so the same bits per point), in SIMD registers (`wide::f32x8`: one AVX
-//! register, or two SSE2 registers in the portable build): the transform
-//! into light space, the superellipse's quick tests, the color, the
-//! ultraviolet and the direction run for 8 points per instruction. The
-//! rare or table-driven stages (the clip's soft edge, blockers, textures,
-//! shadows, cuton/cutoff, falloff, beam) run per live lane with the scalar
+//! once, stage by stage in the order of the light's stage list, with the
+//! arithmetic of [`Light::illuminate_with`] (so the same bits per point),
+//! in SIMD registers (`wide::f32x8`: one AVX register, or two SSE2
+//! registers in the portable build): the transform into light space, the
+//! plain pyramid's clip with the superellipse's quick tests, the blockers,
+//! the color, the ultraviolet and the direction run for 8 points per
+//! instruction. The other stages (the truncated pyramid, cuton/cutoff,
+//! textures, shadows, falloff, beam) run per live lane with the scalar
 //! code. On x86-64 a copy compiled for AVX2 is chosen at run time when the
 //! processor has it; the default build stays portable.
 
-use super::{falloff_factor, Blocker, Illumination, Light, Source};
+use super::compile::{Light, Stage};
+use super::evaluate::{at_point, At, Factor, Illumination};
+use super::placement::{transform_row, Source};
 use crate::resources::Occluder;
 use glam::Vec3;
-use wide::{f32x8, CmpGt, CmpLe, CmpLt, CmpNe};
+use wide::{f32x8, CmpGt, CmpLe};
 
 /// The number of points [`Light::illuminate_lanes`] evaluates together (the
 /// lanes of [`superellipse::Superellipse::clip_lanes`]).
@@ -161,8 +164,8 @@ impl Light {
         self.lanes(p, occ)
     }
 
-    /// The stages of [`Light::evaluate`] (without fog) at `LANES` points.
-    /// Each lane does exactly the scalar code's arithmetic; a lane is dead
+    /// [`Light::illuminate_with`] at `LANES` points: each lane does
+    /// exactly the scalar code's arithmetic, stage by stage; a lane is dead
     /// once the scalar code would have returned `None` (and its values are
     /// then garbage that nothing reads).
     #[inline(always)]
@@ -171,117 +174,104 @@ impl Light {
         if !self.enabled {
             return out;
         }
-        let k = &self.kernel;
+        // P1 = transform P to light's coords, in every lane.
         let (px, py, pz) = (f32x8::new(p.x), f32x8::new(p.y), f32x8::new(p.z));
         let m = self.frame.frame_from_world();
-        let (lxv, lyv, lzv) = (
+        let (lx, ly, lz) = (
             transform_row(&m, 0, px, py, pz),
             transform_row(&m, 1, px, py, pz),
             transform_row(&m, 2, px, py, pz),
         );
-        let (lx, ly, lz) = (lxv.to_array(), lyv.to_array(), lzv.to_array());
-        let local = |i: usize| Vec3::new(lx[i], ly[i], lz[i]);
+        let local = (lx.to_array(), ly.to_array(), lz.to_array());
         let mut atten = f32x8::ONE;
+        let mut color = [f32x8::ONE; 3];
         // Dead lanes, a bit each.
         let mut dead = 0u32;
-        let dead_where = |a: f32x8| a.cmp_le(f32x8::ZERO).move_mask() as u32;
-        if let Some(c) = &k.cut {
-            atten = f32x8::new(std::array::from_fn(|i| c.eval(lz[i])));
-            dead = dead_where(atten);
-            if dead == ALL {
-                return out;
-            }
-        }
-        if let Some(s) = &self.shape {
-            let clip = if s.truncated {
-                let mut a = atten.to_array();
-                for i in live(dead) {
-                    a[i] = s.clip(local(i));
+        for stage in &self.stages {
+            match stage {
+                Stage::Cut(c) => {
+                    let mut a = atten.to_array();
+                    for i in live(dead) {
+                        a[i] *= c.eval(local.2[i]);
+                    }
+                    atten = f32x8::new(a);
                 }
-                f32x8::new(a)
-            } else {
-                // `Shape::clip`: 0 at or behind the apex, else the unit
-                // section's clip of (x, y) / z − shear. Lanes behind the
-                // apex are sent beyond the outer curve, where the quick
-                // test answers 0 at once.
-                let behind = lzv.cmp_le(f32x8::ZERO);
-                let far = f32x8::splat(f32::INFINITY);
-                let wx = behind.blend(far, lxv / lzv - f32x8::splat(s.shear.x));
-                let wy = behind.blend(far, lyv / lzv - f32x8::splat(s.shear.y));
-                let clip = f32x8::new(s.unit.clip_lanes(&wx.to_array(), &wy.to_array()));
-                behind.blend(f32x8::ZERO, clip)
-            };
-            atten *= clip;
-            dead |= dead_where(atten);
-            if dead == ALL {
-                return out;
+                Stage::Shape(s) if !s.truncated => atten *= s.clip_lanes(lx, ly, lz),
+                Stage::Shape(s) => {
+                    let mut a = atten.to_array();
+                    for i in live(dead) {
+                        a[i] *= s.clip(Vec3::new(local.0[i], local.1[i], local.2[i]));
+                    }
+                    atten = f32x8::new(a);
+                }
+                Stage::Falloff(f) => {
+                    let mut a = atten.to_array();
+                    for i in live(dead) {
+                        let l = Vec3::new(local.0[i], local.1[i], local.2[i]);
+                        a[i] *= at_point(l, |l| f.factor(l));
+                    }
+                    atten = f32x8::new(a);
+                }
+                Stage::Beam(b) => {
+                    let mut a = atten.to_array();
+                    for i in live(dead) {
+                        let l = Vec3::new(local.0[i], local.1[i], local.2[i]);
+                        a[i] *= at_point(l, |l| b.factor(l));
+                    }
+                    atten = f32x8::new(a);
+                }
+                Stage::Blocker(b) => {
+                    let f = b.factor_lanes(px, py, pz);
+                    for (c, f) in color.iter_mut().zip(f) {
+                        *c *= f;
+                    }
+                }
+                _ => {
+                    // The scalar stage in each live lane.
+                    let mut a = atten.to_array();
+                    let mut c = color.map(f32x8::to_array);
+                    for i in live(dead) {
+                        let at = At {
+                            world: p.point(i),
+                            light: Vec3::new(local.0[i], local.1[i], local.2[i]),
+                        };
+                        match stage.factor::<false, O>(&at, &self.frame, occ) {
+                            Factor::Atten(f) => a[i] *= f,
+                            Factor::Color(f) => {
+                                c[0][i] *= f.x;
+                                c[1][i] *= f.y;
+                                c[2][i] *= f.z;
+                            }
+                        }
+                    }
+                    atten = f32x8::new(a);
+                    color = c.map(f32x8::new);
+                }
             }
-        }
-        let mut filter = [f32x8::ONE; 3];
-        for b in &self.blockers {
-            let f = b.factor_lanes(px, py, pz);
-            for (c, f) in filter.iter_mut().zip(f) {
-                *c *= f;
-            }
-            dead |= max_element(filter[0], filter[1], filter[2])
-                .cmp_le(f32x8::ZERO)
+            // `Through::stopped_by`'s test, in every lane.
+            let [r, g, b] = color;
+            dead |= (atten.cmp_le(f32x8::ZERO) | max_element(r, g, b).cmp_le(f32x8::ZERO))
                 .move_mask() as u32;
             if dead == ALL {
                 return out;
             }
         }
-        let mut filter = filter.map(f32x8::to_array);
-        if !k.middle.is_empty() {
-            let mut a = atten.to_array();
-            for i in live(dead) {
-                let f = Vec3::new(filter[0][i], filter[1][i], filter[2][i]);
-                match self.middle_outlined(p.point(i), occ, a[i], f) {
-                    Some((ai, f)) => {
-                        a[i] = ai;
-                        (filter[0][i], filter[1][i], filter[2][i]) = (f.x, f.y, f.z);
-                    }
-                    None => dead |= 1 << i,
-                }
-            }
-            atten = f32x8::new(a);
-        }
-        if k.falloff.is_some() || k.beam.is_some() {
-            let mut a = atten.to_array();
-            for i in live(dead) {
-                if let Some(f) = &k.falloff {
-                    a[i] *= falloff_factor(f, self.falloff_distance(local(i)));
-                    if a[i] <= 0.0 {
-                        dead |= 1 << i;
-                        continue;
-                    }
-                }
-                if let Some(n) = k.beam {
-                    a[i] *= self.beam_factor_outlined(local(i), n);
-                    if a[i] <= 0.0 {
-                        dead |= 1 << i;
-                    }
-                }
-            }
-            atten = f32x8::new(a);
-        }
-        if dead == ALL {
-            return out;
-        }
         // The color, the ultraviolet and the direction, in every lane.
         let a = atten;
-        let [fr, fg, fb] = filter.map(f32x8::new);
-        let i = self.intensity;
+        let [fr, fg, fb] = color;
+        let i = self.emission.base_color();
         let (r, g, b) = (
             f32x8::splat(i.x) * fr * a,
             f32x8::splat(i.y) * fg * a,
             f32x8::splat(i.z) * fb * a,
         );
+        let ultraviolet = self.emission.base_ultraviolet();
         out.ultraviolet =
-            (f32x8::splat(self.ultraviolet) * a * (fr + fg + fb) / f32x8::splat(3.0)).to_array();
-        // `color.max_element() <= 0` (glam's `max_element`, NaN included).
+            (f32x8::splat(ultraviolet) * a * (fr + fg + fb) / f32x8::splat(3.0)).to_array();
+        // `Emission::is_dark`: `color.max_element() <= 0` (glam's
+        // `max_element`, NaN included) and no ultraviolet.
         let mut dark = max_element(r, g, b).cmp_le(f32x8::ZERO).move_mask() as u32;
-        let no_ultraviolet = self.ultraviolet <= 0.0;
-        if !no_ultraviolet {
+        if ultraviolet > 0.0 {
             dark = 0;
         }
         out.color = [r.to_array(), g.to_array(), b.to_array()];
@@ -297,7 +287,7 @@ impl Light {
                     (dz / d).to_array(),
                 ];
                 out.distance = d.to_array();
-                // `Light::direction`'s `None` at the apex (or NaN).
+                // `Source::toward`'s `None` at the apex (or NaN).
                 d.cmp_gt(f32x8::ZERO).move_mask() as u32
             }
             Source::Direction(dir) => {
@@ -309,68 +299,6 @@ impl Light {
         out.lit = !dead & !dark & reached & ALL;
         out
     }
-}
-
-impl Light {
-    /// [`Light::middle_stages`] out of line, for the lanes that reach them.
-    #[inline(never)]
-    fn middle_outlined<O: Occluder + ?Sized>(
-        &self,
-        p: Vec3,
-        occ: &O,
-        atten: f32,
-        filter: Vec3,
-    ) -> Option<(f32, Vec3)> {
-        self.middle_stages::<false, O>(p, occ, atten, filter)
-    }
-}
-
-impl Blocker {
-    /// [`Blocker::factor`] at 8 world points `(px[i], py[i], pz[i])`, the
-    /// same arithmetic lane by lane: the RGB factor as three channels.
-    #[inline(always)]
-    fn factor_lanes(&self, px: f32x8, py: f32x8, pz: f32x8) -> [f32x8; 3] {
-        let splat = f32x8::splat;
-        let (dx, dy, dz, t_max) = match self.source {
-            Source::Point(o) => (splat(o.x) - px, splat(o.y) - py, splat(o.z) - pz, 1.0),
-            Source::Direction(d) => (splat(-d.x), splat(-d.y), splat(-d.z), f32::INFINITY),
-        };
-        let n = self.normal;
-        let denom = splat(n.x) * dx + splat(n.y) * dy + splat(n.z) * dz;
-        let (cx, cy, cz) = (
-            splat(self.center.x) - px,
-            splat(self.center.y) - py,
-            splat(self.center.z) - pz,
-        );
-        let t = (splat(n.x) * cx + splat(n.y) * cy + splat(n.z) * cz) / denom;
-        let crosses = denom.cmp_ne(f32x8::ZERO) & t.cmp_gt(f32x8::ZERO) & t.cmp_lt(splat(t_max));
-        // The crossing in the card's frame (`Frame::to_local`'s sums);
-        // lanes that do not cross are sent beyond the card.
-        let (hx, hy, hz) = (px + t * dx, py + t * dy, pz + t * dz);
-        let m = self.card.frame_from_world();
-        let far = splat(f32::INFINITY);
-        let u = transform_row(&m, 0, hx, hy, hz);
-        let v = transform_row(&m, 1, hx, hy, hz);
-        let (u, v) = (crosses.blend(u, far), crosses.blend(v, far));
-        let clip = f32x8::new(self.shape.clip_lanes(&u.to_array(), &v.to_array()));
-        // `Vec3::ONE` unless it crosses with a clip that is not <= 0.
-        let applies = crosses & !clip.cmp_le(f32x8::ZERO);
-        let dc = splat(self.density) * clip;
-        let c = self.one_minus_color;
-        [c.x, c.y, c.z].map(|c| applies.blend(f32x8::ONE - dc * splat(c), f32x8::ONE))
-    }
-}
-
-/// Row `row` (0, 1, 2: x, y, z) of `m.transform_point3(p)` at 8 points
-/// `(x[i], y[i], z[i])`: glam's sums in glam's order, so the same bits.
-#[inline(always)]
-fn transform_row(m: &glam::Affine3A, row: usize, x: f32x8, y: f32x8, z: f32x8) -> f32x8 {
-    let c = m.matrix3;
-    let splat = f32x8::splat;
-    splat(c.x_axis[row]) * x
-        + splat(c.y_axis[row]) * y
-        + splat(c.z_axis[row]) * z
-        + splat(m.translation[row])
 }
 
 /// `Vec3::max_element` of `(r[i], g[i], b[i])` in each lane, with its

@@ -91,9 +91,11 @@ mod edge {
             w in prop_oneof![1e-6f32..1e-3, 1e-3f32..1e3],
             t in 0.0f32..1.0,
         ) {
-            let b = a + w;
-            let x = a + (b - a) * t;
-            prop_assume!(a < b && a <= x && x < b);
+            // The preconditions, drawn directly: `b` at least one ulp above
+            // `a` (a width below an ulp of `a` rounds away), `x` in [a, b).
+            let b = (a + w).max(next_up(a));
+            let x = (a + (b - a) * t).clamp(a, next_down(b));
+            prop_assert!(a < b && a <= x && x < b, "{a} {b} {x}");
             prop_assert_eq!(c.step_between(a, b, x).to_bits(), c.step(a, b, x).to_bits());
         }
 

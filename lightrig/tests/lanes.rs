@@ -6,10 +6,14 @@
 
 use glam::{Vec2, Vec3};
 use lightrig::{
-    BlockerDesc, BlockerParams, BlockerSource, CutParams, Illumination, Light, LightDesc,
-    LightParams, Placement, PointLanes, Rays, ShapeParams, SideEdges, LANES,
+    BlockerDesc, BlockerParams, BlockerSource, Channel, ColorSpace, CutParams, Illumination,
+    ImageCache, Light, LightDesc, LightParams, NoiseMode, Occluder, Placement, PointLanes, Rays,
+    Resources, ShadowDesc, ShadowMethod, ShadowTarget, ShapeParams, SideEdges, TextureDesc,
+    TextureKind, Wrap, LANES,
 };
 use proptest::prelude::*;
+use shadowmap::DepthMap;
+use std::sync::Arc;
 
 fn desc(params: LightParams, enabled: bool, blockers: Vec<String>) -> LightDesc {
     LightDesc {
@@ -294,4 +298,189 @@ fn blockers_on_a_dense_grid() {
         dimmed > 100 && lit > dimmed + 1000,
         "{dimmed} dimmed of {lit}"
     );
+}
+
+/// Half of space in shadow for the ray-traced shadow: the points with
+/// world x > 0.3 see a quarter of the light.
+struct Slab;
+
+impl Occluder for Slab {
+    fn visibility(&self, _shadow: usize, p: Vec3, _target: ShadowTarget) -> f32 {
+        if p.x > 0.3 {
+            0.25
+        } else {
+            1.0
+        }
+    }
+}
+
+/// The stages the lanes run per lane with the scalar code — a cookie, a
+/// slide, color noise, a shadow map and a ray-traced shadow — after the
+/// cut, a sheared shape and a card, before the falloff and the beam: every
+/// point of a grid agrees bit for bit, and each stage really acts (its
+/// probe factor is below 1 at some lit points, so a stage the lanes
+/// skipped would show).
+#[test]
+fn textures_and_shadows_on_a_dense_grid() {
+    let dir = tempfile::tempdir().unwrap();
+    // A checkerboard of 2-texel squares, gray and white, in RGB: a cookie
+    // (its luminance) and a slide (its color).
+    let file = dir.path().join("checker.png");
+    image::RgbImage::from_fn(16, 16, |x, y| {
+        if (x / 2 + y / 2) % 2 == 0 {
+            image::Rgb([255, 255, 255])
+        } else {
+            image::Rgb([64, 128, 255])
+        }
+    })
+    .save(&file)
+    .unwrap();
+    let texture = |name: &str, kind: TextureKind| TextureDesc {
+        name: name.into(),
+        kind,
+        frame: None,
+        intensity: 0.8,
+        wrap: Wrap::Black,
+        scale: Vec2::ONE,
+        offset: Vec2::ZERO,
+        near_blur: 0.0,
+        far_blur: 0.0,
+        near_depth: 0.0,
+        far_depth: 10.0,
+        color_space: ColorSpace::Auto,
+    };
+    let textures = [
+        texture(
+            "cookie",
+            TextureKind::Cookie {
+                file: file.clone(),
+                channel: Channel::Luminance,
+                invert: false,
+            },
+        ),
+        texture("slide", TextureKind::Slide { file }),
+        texture(
+            "noise",
+            TextureKind::Noise {
+                amplitude: 0.5,
+                frequency: 3.0,
+                offset: Vec2::ZERO,
+                octaves: 2,
+                seed: 7,
+                mode: NoiseMode::Color,
+            },
+        ),
+    ];
+    let shadow = |name: &str, method: ShadowMethod| ShadowDesc {
+        name: name.into(),
+        method,
+        camera: None,
+        density: 0.9,
+        color: Vec3::new(0.0, 0.2, 0.4),
+        include: vec!["*".into()],
+        exclude: vec![],
+    };
+    let shadows = [
+        shadow(
+            "map",
+            ShadowMethod::Map {
+                resolution: 32,
+                blur: 0.01,
+                samples: 4,
+                bias: 0.01,
+                slope_bias: 0.0,
+                file: None,
+                save: None,
+            },
+        ),
+        shadow(
+            "traced",
+            ShadowMethod::Raytraced {
+                soft_radius: 0.0,
+                samples: 1,
+                bias: 1e-3,
+            },
+        ),
+    ];
+    let params = LightParams {
+        shape: Some(ShapeParams {
+            width: 0.6,
+            height: 0.4,
+            edges: SideEdges::symmetric(0.2, 0.1),
+            roundness: 0.6,
+            shear: Vec2::new(0.05, -0.1),
+            ..ShapeParams::default()
+        }),
+        cut: CutParams {
+            cutoff: Some(4.5),
+            cutoff_edge: 1.0,
+            ..CutParams::default()
+        },
+        falloff: 2.0,
+        max_intensity: Some(3.0),
+        beam_distribution: 1.0,
+        ..LightParams::default()
+    };
+    let mut light = desc(params, true, vec!["card".into()]);
+    light.textures = vec!["cookie".into(), "slide".into(), "noise".into()];
+    light.shadows = vec!["map".into(), "traced".into()];
+    // The map: an occluder 2 units from the light over the window's
+    // lower-left quarter.
+    let window = lightrig::window_frame(&light).unwrap();
+    let map = DepthMap::from_fn(window, 32, 32, |x, y| {
+        if x < 16 && y >= 16 {
+            2.0
+        } else {
+            f32::INFINITY
+        }
+    })
+    .unwrap();
+    let maps = [Some(Arc::new(map)), None];
+    let cache = ImageCache::new();
+    let cards = [card("card", BlockerSource::Light)];
+    let l = Light::compile_with(
+        &light,
+        &Resources {
+            blockers: &cards,
+            textures: &textures,
+            shadows: &shadows,
+            maps: &maps,
+            images: Some(&cache),
+        },
+    )
+    .unwrap();
+    assert_eq!(l.stage_count(), 10);
+    let n = 120;
+    let points: Vec<Vec3> = (0..n * n)
+        .map(|k| {
+            let (i, j) = (k % n, k / n);
+            Vec3::new(
+                i as f32 / n as f32 * 6.0 - 3.0,
+                (i + j) as f32 * 0.003,
+                j as f32 / n as f32 * 6.0 - 3.0,
+            )
+        })
+        .collect();
+    let mut out = vec![None; points.len()];
+    l.illuminate_many(&points, &Slab, &mut out);
+    let mut dimmed = [0usize; 5];
+    for (p, o) in points.iter().zip(&out) {
+        let one = l.illuminate_with(*p, &Slab);
+        assert_eq!(bits(o), bits(&one), "at {p}");
+        if one.is_some() {
+            let f = l.probe_with(*p, &Slab).factors;
+            for (count, below) in dimmed.iter_mut().zip([
+                f.cookies < 0.999,
+                f.slides.min_element() < 0.999,
+                f.noise.min_element() < 0.999,
+                f.shadow.min_element() < 0.3,
+                f.shadow.min_element() < 0.999 && f.shadow.min_element() >= 0.3,
+            ]) {
+                *count += usize::from(below);
+            }
+        }
+    }
+    let lit = out.iter().flatten().count();
+    assert!(lit > 2000, "{lit} lit");
+    assert!(dimmed.iter().all(|&c| c > 50), "{dimmed:?} of {lit}");
 }

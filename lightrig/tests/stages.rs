@@ -405,18 +405,31 @@ fn fog_reads_shadow_maps_with_one_tap() {
         &cache,
     );
     let occ = lightrig::NoOcclusion;
-    // Near the shadow's edge the filter blends; the fog's single tap does not.
-    let p = Vec3::new(0.02, 0.0, 2.0);
-    let surface = l.illuminate_with(p, &occ).map_or(0.0, |i| i.color.x);
-    let fog = l.illuminate_fog(p, &occ).map_or(0.0, |i| i.color.x);
-    assert!(
-        surface > 0.0 && surface < 1.0,
-        "the filter blends at the edge: {surface}"
-    );
-    assert!(
-        fog == 0.0 || fog == 1.0 || (fog - surface).abs() > 0.05,
-        "{fog} vs {surface}"
-    );
+    // Light space is world space and nothing but the shadow dims the light
+    // (a full-intensity white window, black shadow of density 1), so what
+    // arrives is the map's visibility. At (x, 0, z) the continuous texel
+    // column is u = (0.5 − 0.5 · (x / z) / 0.5) · 64 − 0.5; columns below
+    // 32 hold the occluder at depth 1, which shadows z = 2. One bilinear
+    // tap between columns 31 and 32 sees u − 31 of the light; the
+    // surface's 64 taps over a footprint 0.2 · 64 = 12.8 columns wide
+    // average that ramp, clamp(t − 31, 0, 1) for t across [u − 6.4, u +
+    // 6.4], to (u + 6.4 − 32 + 0.5) / 12.8 (within the 1/64 of the taps'
+    // stratification).
+    for x in [-0.01f32, 0.0, 0.005, 0.012] {
+        let p = Vec3::new(x, 0.0, 2.0);
+        let u = (0.5 - 0.5 * (x / 2.0) / 0.5) * 64.0 - 0.5;
+        let fog = l.illuminate_fog(p, &occ).map_or(0.0, |i| i.color.x);
+        let surface = l.illuminate_with(p, &occ).map_or(0.0, |i| i.color.x);
+        assert!(
+            (fog - (u - 31.0)).abs() < 1e-4,
+            "fog {fog} at x = {x}, u = {u}"
+        );
+        let blended = (u + 6.4 - 32.0 + 0.5) / 12.8;
+        assert!(
+            (surface - blended).abs() < 1.0 / 64.0 + 1e-4,
+            "surface {surface}, want {blended} at x = {x}"
+        );
+    }
     // Far from the edge both agree.
     for p in [
         Vec3::new(0.4, 0.0, 2.0),

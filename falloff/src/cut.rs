@@ -65,7 +65,7 @@ impl CutOnOff {
     ///
     /// # Errors
     ///
-    /// [`Error::NotANumber`] if any value is NaN, [`Error::OutOfRange`] if
+    /// [`ErrorKind::NotANumber`](crate::ErrorKind::NotANumber) if any value is NaN, [`ErrorKind::OutOfRange`](crate::ErrorKind::OutOfRange) if
     /// an edge is negative or infinite, `cuton` is +∞ or `cutoff` is −∞.
     /// Never panics.
     pub fn new(
@@ -229,6 +229,7 @@ impl CutOnOff {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ErrorKind;
 
     #[test]
     fn worked_example_smoothstep() {
@@ -298,7 +299,7 @@ mod tests {
         }
         assert!(matches!(
             CutOnOff::new(0.0, f32::NAN, 1.0, 0.0, s),
-            Err(Error::NotANumber { .. })
+            Err(e) if *e.kind() == ErrorKind::NotANumber
         ));
         // A negative zero edge is an edge of zero.
         assert!(CutOnOff::new(0.0, -0.0, 1.0, 0.0, s).is_ok());

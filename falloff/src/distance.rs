@@ -103,7 +103,7 @@ impl DistanceFalloff {
     ///
     /// # Errors
     ///
-    /// [`Error::NotANumber`] if any value is NaN; [`Error::OutOfRange`] if
+    /// [`ErrorKind::NotANumber`](crate::ErrorKind::NotANumber) if any value is NaN; [`ErrorKind::OutOfRange`](crate::ErrorKind::OutOfRange) if
     /// any is infinite, `k < 0`, `m <= 0`, `l <= 0`, `alpha < 0`, or (when
     /// there is a clamp, `alpha > 0` and `m > k > 0`) `m / k` exceeds
     /// `f32::MAX`, so that [`DistanceFalloff::factor`] could not be

@@ -1,27 +1,31 @@
-//! The one error of this crate: a constructor was given a parameter outside
-//! its documented range.
+//! The one error of this crate (and of `superellipse`, which shares it): a
+//! constructor was given a parameter outside its documented range.
 
 use std::fmt;
 
 /// A parameter handed to a constructor ([`crate::CutOnOff::new`],
-/// [`crate::DistanceFalloff::new`]) is outside its documented range.
+/// [`crate::DistanceFalloff::new`], `superellipse::Superellipse::new`) is
+/// outside its documented range: which parameter ([`Error::parameter`]),
+/// and how ([`Error::kind`]).
 ///
-/// `parameter` names the parameter in the paper's vocabulary (for example
+/// The parameter is named in the paper's vocabulary (for example
 /// `"cuton_edge"` or `"canonical distance L"`); `Display` writes one
 /// lowercase sentence without a trailing period, for the caller to wrap in
 /// its own context (a `.rig` file's key and line, say).
 #[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Error {
+    parameter: &'static str,
+    kind: ErrorKind,
+}
+
+/// How a parameter is out of range (see [`Error`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
-pub enum Error {
+pub enum ErrorKind {
     /// The parameter is NaN.
-    NotANumber {
-        /// Which parameter.
-        parameter: &'static str,
-    },
+    NotANumber,
     /// The parameter is a number, but outside its range.
     OutOfRange {
-        /// Which parameter.
-        parameter: &'static str,
         /// The value given.
         value: f32,
         /// The range it must be in, as a phrase: `"finite and >= 0"`.
@@ -33,42 +37,48 @@ impl Error {
     /// The name of the offending parameter.
     #[must_use]
     pub fn parameter(&self) -> &'static str {
-        match *self {
-            Error::NotANumber { parameter } | Error::OutOfRange { parameter, .. } => parameter,
-        }
+        self.parameter
     }
 
-    /// Checks that `value` is not NaN and satisfies `ok`, else returns the
-    /// matching error.
-    pub(crate) fn check(
+    /// How it is out of range.
+    #[must_use]
+    pub fn kind(&self) -> &ErrorKind {
+        &self.kind
+    }
+
+    /// Checks parameter `parameter`: `Ok` when `value` is not NaN and `ok`
+    /// holds (the caller's range test), else the error naming it, with
+    /// `expected` the range as a phrase. For the constructors of this crate
+    /// and of those that share its error (`superellipse`).
+    ///
+    /// # Errors
+    /// [`ErrorKind::NotANumber`] for a NaN `value`, else
+    /// [`ErrorKind::OutOfRange`] when `ok` is false.
+    pub fn check(
         parameter: &'static str,
         value: f32,
         ok: bool,
         expected: &'static str,
     ) -> Result<(), Error> {
-        if value.is_nan() {
-            Err(Error::NotANumber { parameter })
+        let kind = if value.is_nan() {
+            ErrorKind::NotANumber
         } else if ok {
-            Ok(())
+            return Ok(());
         } else {
-            Err(Error::OutOfRange {
-                parameter,
-                value,
-                expected,
-            })
-        }
+            ErrorKind::OutOfRange { value, expected }
+        };
+        Err(Error { parameter, kind })
     }
 }
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match *self {
-            Error::NotANumber { parameter } => write!(f, "{parameter} is NaN"),
-            Error::OutOfRange {
-                parameter,
-                value,
-                expected,
-            } => write!(f, "{parameter} is {value}, expected {expected}"),
+        let parameter = self.parameter;
+        match self.kind {
+            ErrorKind::NotANumber => write!(f, "{parameter} is NaN"),
+            ErrorKind::OutOfRange { value, expected } => {
+                write!(f, "{parameter} is {value}, expected {expected}")
+            }
         }
     }
 }
@@ -77,20 +87,22 @@ impl std::error::Error for Error {}
 
 #[cfg(test)]
 mod tests {
-    use super::Error;
+    use super::{Error, ErrorKind};
 
     #[test]
     fn display_names_the_parameter_and_the_range() {
         let e = Error::check("cuton_edge", -1.0, false, "finite and >= 0").unwrap_err();
         assert_eq!(e.to_string(), "cuton_edge is -1, expected finite and >= 0");
         assert_eq!(e.parameter(), "cuton_edge");
-        let e = Error::check("cuton_edge", f32::NAN, true, "finite and >= 0").unwrap_err();
         assert_eq!(
-            e,
-            Error::NotANumber {
-                parameter: "cuton_edge"
+            *e.kind(),
+            ErrorKind::OutOfRange {
+                value: -1.0,
+                expected: "finite and >= 0"
             }
         );
+        let e = Error::check("cuton_edge", f32::NAN, true, "finite and >= 0").unwrap_err();
+        assert_eq!(*e.kind(), ErrorKind::NotANumber);
         assert_eq!(e.to_string(), "cuton_edge is NaN");
         assert_eq!(Error::check("x", 1.0, true, "anything"), Ok(()));
     }

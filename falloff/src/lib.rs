@@ -68,4 +68,4 @@ pub use beam::{beam, beam_ratio, shapeless_beam};
 pub use cut::CutOnOff;
 pub use distance::DistanceFalloff;
 pub use edge::{linearstep, smootherstep, smoothstep, EdgeCurve};
-pub use error::Error;
+pub use error::{Error, ErrorKind};

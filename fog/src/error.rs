@@ -6,27 +6,32 @@ use std::fmt;
 /// A parameter handed to a constructor ([`crate::Fog::new`],
 /// [`crate::Fog::with_phase`], [`crate::Fog::with_sampling`],
 /// [`crate::Phase::henyey_greenstein`], [`crate::HeightFalloff::new`]) is
-/// outside its documented range.
+/// outside its documented range: which parameter ([`Error::parameter`],
+/// for example `"density"` or `"henyey-greenstein g"`) and how
+/// ([`Error::kind`]).
 ///
-/// `parameter` names the parameter (for example `"density"` or
-/// `"henyey-greenstein g"`); `Display` writes one lowercase sentence without
-/// a trailing period, for the caller to wrap in its own context (a `.rig`
-/// file's key and line, say).
+/// `Display` writes one lowercase sentence without a trailing period, for
+/// the caller to wrap in its own context (a `.rig` file's key and line,
+/// say). (The same shape as `falloff`'s error, which this crate does not
+/// depend on: fog knows nothing of lights.)
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Error {
+    parameter: &'static str,
+    kind: ErrorKind,
+}
+
+/// How a parameter is out of range (see [`Error`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
-pub enum Error {
+pub enum ErrorKind {
     /// The parameter is NaN.
-    NotANumber {
-        /// Which parameter.
-        parameter: &'static str,
-    },
-    /// The parameter is a number, but outside its range.
+    NotANumber,
+    /// The parameter is a number, but outside its range, which `expected`
+    /// says as a phrase (`"finite and >= 0"`).
     OutOfRange {
-        /// Which parameter.
-        parameter: &'static str,
         /// The value given.
         value: f32,
-        /// The range it must be in, as a phrase: `"finite and >= 0"`.
+        /// The range it must be in.
         expected: &'static str,
     },
 }
@@ -35,42 +40,43 @@ impl Error {
     /// The name of the offending parameter.
     #[must_use]
     pub fn parameter(&self) -> &'static str {
-        match *self {
-            Error::NotANumber { parameter } | Error::OutOfRange { parameter, .. } => parameter,
-        }
+        self.parameter
     }
 
-    /// Checks that `value` is not NaN and satisfies `ok`, else returns the
-    /// matching error.
+    /// How it is out of range.
+    #[must_use]
+    pub fn kind(&self) -> &ErrorKind {
+        &self.kind
+    }
+
+    /// `Ok` when `value` is not NaN and passes the caller's range test
+    /// `ok`, else the error naming `parameter` (range `expected`).
     pub(crate) fn check(
         parameter: &'static str,
         value: f32,
         ok: bool,
         expected: &'static str,
     ) -> Result<(), Error> {
-        if value.is_nan() {
-            Err(Error::NotANumber { parameter })
-        } else if ok {
-            Ok(())
-        } else {
-            Err(Error::OutOfRange {
+        match (value.is_nan(), ok) {
+            (false, true) => Ok(()),
+            (true, _) => Err(Error {
                 parameter,
-                value,
-                expected,
-            })
+                kind: ErrorKind::NotANumber,
+            }),
+            (false, false) => Err(Error {
+                parameter,
+                kind: ErrorKind::OutOfRange { value, expected },
+            }),
         }
     }
 }
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match *self {
-            Error::NotANumber { parameter } => write!(f, "{parameter} is NaN"),
-            Error::OutOfRange {
-                parameter,
-                value,
-                expected,
-            } => write!(f, "{parameter} is {value}, expected {expected}"),
+        write!(f, "{} is ", self.parameter)?;
+        match self.kind {
+            ErrorKind::NotANumber => f.write_str("NaN"),
+            ErrorKind::OutOfRange { value, expected } => write!(f, "{value}, expected {expected}"),
         }
     }
 }
@@ -79,7 +85,7 @@ impl std::error::Error for Error {}
 
 #[cfg(test)]
 mod tests {
-    use super::Error;
+    use super::{Error, ErrorKind};
 
     #[test]
     fn display_names_the_parameter_and_the_range() {
@@ -87,12 +93,7 @@ mod tests {
         assert_eq!(e.to_string(), "density is -1, expected finite and >= 0");
         assert_eq!(e.parameter(), "density");
         let e = Error::check("density", f32::NAN, true, "finite and >= 0").unwrap_err();
-        assert_eq!(
-            e,
-            Error::NotANumber {
-                parameter: "density"
-            }
-        );
+        assert_eq!(*e.kind(), ErrorKind::NotANumber);
         assert_eq!(e.to_string(), "density is NaN");
         assert_eq!(Error::check("x", 1.0, true, "anything"), Ok(()));
     }

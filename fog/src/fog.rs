@@ -42,7 +42,7 @@ impl Fog {
     ///
     /// # Errors
     ///
-    /// [`Error::NotANumber`] or [`Error::OutOfRange`] naming `"density"` or
+    /// [`ErrorKind::NotANumber`](crate::ErrorKind::NotANumber) or [`ErrorKind::OutOfRange`](crate::ErrorKind::OutOfRange) naming `"density"` or
     /// `"color"`.
     pub fn new(density: f32, color: Vec3) -> Result<Fog, Error> {
         Error::check(

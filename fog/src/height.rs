@@ -36,7 +36,7 @@ impl HeightFalloff {
     ///
     /// # Errors
     ///
-    /// [`Error::NotANumber`] for NaN, [`Error::OutOfRange`] if `base` is
+    /// [`ErrorKind::NotANumber`](crate::ErrorKind::NotANumber) for NaN, [`ErrorKind::OutOfRange`](crate::ErrorKind::OutOfRange) if `base` is
     /// infinite or `rate` is negative or infinite.
     pub fn new(base: f32, rate: f32) -> Result<Self, Error> {
         Error::check("height base", base, base.is_finite(), "finite")?;
@@ -201,29 +201,21 @@ pub(crate) fn phi(k: f32, len: f32) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ErrorKind;
 
     #[test]
     fn new_checks_its_parameters() {
         assert!(HeightFalloff::new(0.0, 0.0).is_ok());
-        assert!(matches!(
-            HeightFalloff::new(0.0, -1.0),
-            Err(Error::OutOfRange {
-                parameter: "height rate",
-                ..
-            })
-        ));
-        assert!(matches!(
-            HeightFalloff::new(f32::INFINITY, 1.0),
-            Err(Error::OutOfRange {
-                parameter: "height base",
-                ..
-            })
-        ));
+        let e = HeightFalloff::new(0.0, -1.0).unwrap_err();
+        assert_eq!(e.parameter(), "height rate");
+        assert!(matches!(e.kind(), ErrorKind::OutOfRange { .. }));
+        let e = HeightFalloff::new(f32::INFINITY, 1.0).unwrap_err();
+        assert_eq!(e.parameter(), "height base");
+        assert!(matches!(e.kind(), ErrorKind::OutOfRange { .. }));
+        let e = HeightFalloff::new(0.0, f32::NAN).unwrap_err();
         assert_eq!(
-            HeightFalloff::new(0.0, f32::NAN),
-            Err(Error::NotANumber {
-                parameter: "height rate"
-            })
+            (e.parameter(), *e.kind()),
+            ("height rate", ErrorKind::NotANumber)
         );
     }
 

@@ -83,7 +83,7 @@ mod phase;
 mod sampling;
 mod spans;
 
-pub use error::Error;
+pub use error::{Error, ErrorKind};
 pub use fog::Fog;
 pub use height::HeightFalloff;
 pub use phase::Phase;

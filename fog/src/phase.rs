@@ -53,7 +53,7 @@ impl Phase {
     ///
     /// # Errors
     ///
-    /// [`Error::NotANumber`] if `g` is NaN, [`Error::OutOfRange`] unless
+    /// [`ErrorKind::NotANumber`](crate::ErrorKind::NotANumber) if `g` is NaN, [`ErrorKind::OutOfRange`](crate::ErrorKind::OutOfRange) unless
     /// `−1 < g < 1`.
     pub fn henyey_greenstein(g: f32) -> Result<Phase, Error> {
         let phase = Phase::HenyeyGreenstein { g };
@@ -115,6 +115,7 @@ impl Phase {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ErrorKind;
 
     #[test]
     fn isotropic_is_one_over_four_pi() {
@@ -126,15 +127,14 @@ mod tests {
     fn henyey_greenstein_refuses_g_outside_the_open_interval() {
         for g in [-1.0, 1.0, 1.5, f32::INFINITY] {
             assert!(matches!(
-                Phase::henyey_greenstein(g),
-                Err(Error::OutOfRange { .. })
+                Phase::henyey_greenstein(g).map_err(|e| *e.kind()),
+                Err(ErrorKind::OutOfRange { .. })
             ));
         }
+        let e = Phase::henyey_greenstein(f32::NAN).unwrap_err();
         assert_eq!(
-            Phase::henyey_greenstein(f32::NAN),
-            Err(Error::NotANumber {
-                parameter: "henyey-greenstein g"
-            })
+            (e.parameter(), *e.kind()),
+            ("henyey-greenstein g", ErrorKind::NotANumber)
         );
         assert!(Phase::henyey_greenstein(0.99).is_ok());
     }

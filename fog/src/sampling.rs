@@ -48,8 +48,8 @@ impl Sampling {
     ///
     /// # Errors
     ///
-    /// [`Error::OutOfRange`] for `Steps(0)` or a step length <= 0 or
-    /// infinite, [`Error::NotANumber`] for a NaN step length.
+    /// [`ErrorKind::OutOfRange`](crate::ErrorKind::OutOfRange) for `Steps(0)` or a step length <= 0 or
+    /// infinite, [`ErrorKind::NotANumber`](crate::ErrorKind::NotANumber) for a NaN step length.
     pub fn validate(&self) -> Result<(), Error> {
         match *self {
             Sampling::Steps(n) => Error::check("steps", n as f32, n >= 1, ">= 1"),
@@ -77,6 +77,7 @@ impl Sampling {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ErrorKind;
 
     #[test]
     fn validate_refuses_empty_sampling() {
@@ -85,8 +86,10 @@ mod tests {
         assert!(Sampling::StepLength(0.0).validate().is_err());
         assert!(Sampling::StepLength(f32::INFINITY).validate().is_err());
         assert!(matches!(
-            Sampling::StepLength(f32::NAN).validate(),
-            Err(Error::NotANumber { .. })
+            Sampling::StepLength(f32::NAN)
+                .validate()
+                .map_err(|e| *e.kind()),
+            Err(ErrorKind::NotANumber)
         ));
         assert!(Sampling::StepLength(0.25).validate().is_ok());
     }

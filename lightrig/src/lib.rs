@@ -84,7 +84,7 @@ mod resources;
 
 pub use light::{
     shadow_camera, window_frame, Factors, Illumination, IlluminationLanes, Light, LightError,
-    PointLanes, Probe, LANES,
+    LightErrorKind, PointLanes, Probe, LANES,
 };
 pub use params::*;
 pub use projector::ImageCache;

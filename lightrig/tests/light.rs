@@ -3,7 +3,7 @@
 
 use glam::{Mat4, Vec2, Vec3};
 use lightrig::{
-    BlockerDesc, BlockerParams, BlockerSource, CutParams, Light, LightDesc, LightError,
+    BlockerDesc, BlockerParams, BlockerSource, CutParams, Light, LightDesc, LightErrorKind,
     LightParams, Placement, Rays, ShapeParams, SideEdges,
 };
 use proptest::prelude::*;
@@ -100,7 +100,7 @@ fn full_transform_with_scale_measures_in_light_space() {
     d.params.placement = Placement::Matrix(Mat4::from_scale(Vec3::new(1.0, 0.0, 1.0)));
     assert!(matches!(
         Light::compile(&d, &[]),
-        Err(LightError::Placement { .. })
+        Err(e) if matches!(e.kind(), LightErrorKind::Placement { .. })
     ));
 }
 
@@ -347,7 +347,7 @@ fn unknown_blocker_is_an_error() {
     d.blockers = vec!["nope".into()];
     assert!(matches!(
         Light::compile(&d, &[]),
-        Err(LightError::UnknownBlocker { .. })
+        Err(e) if matches!(e.kind(), LightErrorKind::UnknownBlocker { .. })
     ));
 }
 

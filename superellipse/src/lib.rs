@@ -60,17 +60,15 @@
 //!
 //! // Appendix A's ray parameter: (3, 4) * q lies on the circle of radius 10.
 //! assert_eq!(superellipse::ray_param(3.0, 4.0, 10.0, 10.0, 1.0), 2.0);
-//! # Ok::<(), superellipse::ShapeError>(())
+//! # Ok::<(), superellipse::Error>(())
 //! ```
 #![deny(missing_docs)]
 
 mod clip;
-mod error;
 mod ray;
 mod shape;
 
 pub use clip::soft_clip;
-pub use error::ShapeError;
-pub use falloff::EdgeCurve;
+pub use falloff::{EdgeCurve, Error, ErrorKind};
 pub use ray::{norm, ray_param};
 pub use shape::{Edges, Superellipse, LANES};

@@ -1,12 +1,11 @@
 //! A light's (or blocker's) cross-section: a superellipse with per-side
 //! soft edges (section 2.2).
 
-use falloff::EdgeCurve;
+use falloff::{EdgeCurve, Error};
 use glam::Vec2;
 use wide::{f32x8, CmpGe, CmpGt, CmpLt};
 
 use crate::clip::soft_clip;
-use crate::error::ShapeError;
 use crate::ray::gauge;
 
 /// The widths of the soft edge zone on each side of a superellipse, in the
@@ -126,41 +125,75 @@ impl Superellipse {
     ///
     /// # Errors
     ///
-    /// [`ShapeError`] names the first parameter out of range: a NaN,
-    /// infinite or negative radius or edge, a roundness outside `[0, 1]`,
-    /// or an outer radius that is zero (or infinite) on some side.
+    /// [`Error`] names the first parameter out of range: a NaN, infinite
+    /// or negative radius (`width`, `height`) or edge (`left edge`, ...), a
+    /// roundness (`roundness d`) outside `[0, 1]`, or an outer radius
+    /// (`left outer radius (radius plus edge)`, ...) that is zero (or
+    /// infinite) on some side.
     pub fn new(
         width: f32,
         height: f32,
         edges: Edges,
         roundness: f32,
         curve: EdgeCurve,
-    ) -> Result<Superellipse, ShapeError> {
-        let valid = |v: f32| v.is_finite() && v >= 0.0;
+    ) -> Result<Superellipse, Error> {
+        let finite_nonneg = "finite and >= 0";
         for (name, value) in [("width", width), ("height", height)] {
-            if !valid(value) {
-                return Err(ShapeError::Radius { name, value });
-            }
+            Error::check(
+                name,
+                value,
+                value.is_finite() && value >= 0.0,
+                finite_nonneg,
+            )?;
         }
         let sides = [
-            ("left", width, edges.left),
-            ("right", width, edges.right),
-            ("top", height, edges.top),
-            ("bottom", height, edges.bottom),
+            (
+                "left edge",
+                "left outer radius (radius plus edge)",
+                width,
+                edges.left,
+            ),
+            (
+                "right edge",
+                "right outer radius (radius plus edge)",
+                width,
+                edges.right,
+            ),
+            (
+                "top edge",
+                "top outer radius (radius plus edge)",
+                height,
+                edges.top,
+            ),
+            (
+                "bottom edge",
+                "bottom outer radius (radius plus edge)",
+                height,
+                edges.bottom,
+            ),
         ];
-        for (side, _, value) in sides {
-            if !valid(value) {
-                return Err(ShapeError::Edge { side, value });
-            }
+        for (name, _, _, value) in sides {
+            Error::check(
+                name,
+                value,
+                value.is_finite() && value >= 0.0,
+                finite_nonneg,
+            )?;
         }
-        if !(0.0..=1.0).contains(&roundness) {
-            return Err(ShapeError::Roundness { value: roundness });
-        }
-        for (side, radius, edge) in sides {
+        Error::check(
+            "roundness d",
+            roundness,
+            (0.0..=1.0).contains(&roundness),
+            "in [0, 1]",
+        )?;
+        for (_, name, radius, edge) in sides {
             let value = radius + edge;
-            if !(value > 0.0 && value.is_finite()) {
-                return Err(ShapeError::Outer { side, value });
-            }
+            Error::check(
+                name,
+                value,
+                value > 0.0 && value.is_finite(),
+                "positive and finite",
+            )?;
         }
         let outer_pos = Vec2::new(width + edges.left, height + edges.top);
         let outer_neg = Vec2::new(width + edges.right, height + edges.bottom);
@@ -476,66 +509,51 @@ fn slow_clip(p: Vec2, inner: Vec2, outer: Vec2, d: f32, curve: EdgeCurve) -> f32
 #[cfg(test)]
 mod tests {
     use super::*;
+    use falloff::ErrorKind;
 
-    fn shape(w: f32, h: f32, e: Edges, d: f32) -> Result<Superellipse, ShapeError> {
+    fn shape(w: f32, h: f32, e: Edges, d: f32) -> Result<Superellipse, Error> {
         Superellipse::new(w, h, e, d, EdgeCurve::Smoothstep)
+    }
+
+    /// The parameter an error names, and its value (`None` for NaN).
+    fn bad(r: Result<Superellipse, Error>) -> (&'static str, Option<f32>) {
+        let e = r.unwrap_err();
+        let value = match *e.kind() {
+            ErrorKind::OutOfRange { value, .. } => Some(value),
+            ErrorKind::NotANumber => None,
+            _ => unreachable!("{e}"),
+        };
+        (e.parameter(), value)
     }
 
     #[test]
     fn constructor_rejects_bad_parameters() {
         let ok = Edges::uniform(0.5);
+        assert_eq!(bad(shape(-1.0, 1.0, ok, 1.0)), ("width", Some(-1.0)));
+        assert_eq!(bad(shape(1.0, f32::NAN, ok, 1.0)), ("height", None));
         assert_eq!(
-            shape(-1.0, 1.0, ok, 1.0),
-            Err(ShapeError::Radius {
-                name: "width",
-                value: -1.0
-            })
+            bad(shape(1.0, f32::INFINITY, ok, 1.0)),
+            ("height", Some(f32::INFINITY))
         );
-        assert!(matches!(
-            shape(1.0, f32::NAN, ok, 1.0),
-            Err(ShapeError::Radius { name: "height", .. })
-        ));
-        assert_eq!(
-            shape(1.0, f32::INFINITY, ok, 1.0),
-            Err(ShapeError::Radius {
-                name: "height",
-                value: f32::INFINITY
-            })
-        );
-        let bad = Edges { top: -0.1, ..ok };
-        assert_eq!(
-            shape(1.0, 1.0, bad, 1.0),
-            Err(ShapeError::Edge {
-                side: "top",
-                value: -0.1
-            })
-        );
-        let bad = Edges {
+        let edges = Edges { top: -0.1, ..ok };
+        assert_eq!(bad(shape(1.0, 1.0, edges, 1.0)), ("top edge", Some(-0.1)));
+        let edges = Edges {
             right: f32::INFINITY,
             ..ok
         };
-        assert!(matches!(
-            shape(1.0, 1.0, bad, 1.0),
-            Err(ShapeError::Edge { side: "right", .. })
-        ));
+        assert_eq!(bad(shape(1.0, 1.0, edges, 1.0)).0, "right edge");
         for d in [-0.01, 1.01, f32::NAN, f32::INFINITY] {
-            assert!(matches!(
-                shape(1.0, 1.0, ok, d),
-                Err(ShapeError::Roundness { .. })
-            ));
+            assert_eq!(bad(shape(1.0, 1.0, ok, d)).0, "roundness d");
         }
-        let bad = Edges { bottom: 0.0, ..ok };
+        let edges = Edges { bottom: 0.0, ..ok };
         assert_eq!(
-            shape(1.0, 0.0, bad, 1.0),
-            Err(ShapeError::Outer {
-                side: "bottom",
-                value: 0.0
-            })
+            bad(shape(1.0, 0.0, edges, 1.0)),
+            ("bottom outer radius (radius plus edge)", Some(0.0))
         );
-        assert!(matches!(
-            shape(f32::MAX, 1.0, Edges::uniform(f32::MAX), 1.0),
-            Err(ShapeError::Outer { side: "left", .. })
-        ));
+        assert_eq!(
+            bad(shape(f32::MAX, 1.0, Edges::uniform(f32::MAX), 1.0)).0,
+            "left outer radius (radius plus edge)"
+        );
         // Zero inner radii are fine when the edges give the outer curve a
         // size; so are hard edges on a non-degenerate shape.
         assert!(shape(0.0, 0.0, Edges::uniform(1.0), 0.5).is_ok());
@@ -545,14 +563,11 @@ mod tests {
     #[test]
     fn errors_display_the_parameter() {
         let e = shape(1.0, 1.0, Edges::NONE, 2.0).unwrap_err();
-        assert_eq!(
-            e.to_string(),
-            "superellipse roundness must be in [0, 1], got 2"
-        );
+        assert_eq!(e.to_string(), "roundness d is 2, expected in [0, 1]");
         let e = shape(1.0, 0.0, Edges::symmetric(1.0, 0.0), 1.0).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "superellipse outer radius on the top side (radius plus edge) must be positive and finite, got 0"
+            "top outer radius (radius plus edge) is 0, expected positive and finite"
         );
         let _: &dyn std::error::Error = &e;
     }

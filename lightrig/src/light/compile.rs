@@ -6,7 +6,7 @@
 use super::blockers::Blocker;
 use super::cut::cut_on_off;
 use super::dropoff::{Beam, Falloff};
-use super::error::LightError;
+use super::error::{LightError, LightErrorKind};
 use super::placement::{window_frame, Source};
 use super::properties::{self, Emission};
 use super::shadows::{shadow_stage, Shadow};
@@ -94,10 +94,7 @@ impl Light {
     /// light.
     pub fn compile_with(desc: &LightDesc, res: &Resources<'_>) -> Result<Self, LightError> {
         let name = &desc.name;
-        let invalid = |what: String| LightError::Invalid {
-            light: name.clone(),
-            what,
-        };
+        let invalid = |what: String| LightError::invalid(name, what);
         let p = &desc.params;
         let frame = window_frame(desc)?;
         let (rays, parallel) = Source::of_rays(p.rays, &frame).map_err(invalid)?;
@@ -164,10 +161,7 @@ fn stages(
     parallel: bool,
 ) -> Result<Vec<Stage>, LightError> {
     let name = &desc.name;
-    let invalid = |what: String| LightError::Invalid {
-        light: name.clone(),
-        what,
-    };
+    let invalid = |what: String| LightError::invalid(name, what);
     let p = &desc.params;
     let shape = p
         .shape
@@ -184,10 +178,11 @@ fn stages(
     // Apply blockers, in the light's order.
     for b in &desc.blockers {
         let Some(bd) = res.blockers.iter().find(|x| &x.name == b) else {
-            return Err(LightError::UnknownBlocker {
-                light: name.clone(),
-                blocker: b.clone(),
-            });
+            let blocker = b.clone();
+            return Err(LightError::new(
+                name,
+                LightErrorKind::UnknownBlocker { blocker },
+            ));
         };
         let blocker =
             Blocker::new(&bd.params, rays).map_err(|e| invalid(format!("blocker `{b}`: {e}")))?;

@@ -1,33 +1,65 @@
 //! [`LightError`]: why a light could not be compiled.
 
-/// Why a light could not be compiled.
+/// Why a light could not be compiled: which light ([`LightError::light`])
+/// and what is wrong with it ([`LightError::kind`]). `Display` writes
+/// ``light `key`: `` and the kind's message.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("light `{light}`: {kind}")]
+pub struct LightError {
+    light: String,
+    kind: LightErrorKind,
+}
+
+/// What is wrong with a light (see [`LightError`]).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
-pub enum LightError {
+pub enum LightErrorKind {
     /// The placement is degenerate (from == to, up parallel to the axis,
     /// a singular matrix).
-    #[error("light `{light}`: {what}")]
+    #[error("{what}")]
     Placement {
-        /// The light's name.
-        light: String,
         /// What is wrong.
         what: String,
     },
     /// A referenced blocker is not defined.
-    #[error("light `{light}`: no blocker named `{blocker}`")]
+    #[error("no blocker named `{blocker}`")]
     UnknownBlocker {
-        /// The light's name.
-        light: String,
         /// The missing blocker.
         blocker: String,
     },
     /// Anything else that makes the light unusable (a parameter out of
-    /// range, an `intensity_at` point that receives no light).
-    #[error("light `{light}`: {what}")]
+    /// range, a missing texture or shadow, an image that cannot be loaded,
+    /// an `intensity_at` point that receives no light).
+    #[error("{what}")]
     Invalid {
-        /// The light's name.
-        light: String,
         /// What is wrong.
         what: String,
     },
+}
+
+impl LightError {
+    /// Light `light`'s error of `kind`.
+    pub(super) fn new(light: &str, kind: LightErrorKind) -> Self {
+        Self {
+            light: light.to_string(),
+            kind,
+        }
+    }
+
+    /// A [`LightErrorKind::Invalid`] error of light `light`.
+    pub(super) fn invalid(light: &str, what: impl Into<String>) -> Self {
+        Self::new(light, LightErrorKind::Invalid { what: what.into() })
+    }
+
+    /// The light's name.
+    #[must_use]
+    pub fn light(&self) -> &str {
+        &self.light
+    }
+
+    /// What is wrong.
+    #[must_use]
+    pub fn kind(&self) -> &LightErrorKind {
+        &self.kind
+    }
 }

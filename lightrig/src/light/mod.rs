@@ -33,7 +33,7 @@ mod span;
 mod textures;
 
 pub use compile::Light;
-pub use error::LightError;
+pub use error::{LightError, LightErrorKind};
 pub use evaluate::Illumination;
 pub use lanes::{IlluminationLanes, PointLanes, LANES};
 pub use placement::window_frame;

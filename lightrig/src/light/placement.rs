@@ -2,7 +2,7 @@
 //! coords"; the final "rayDirection"): the light's frame and window, and
 //! which way its rays go (section 2.6).
 
-use super::LightError;
+use super::error::{LightError, LightErrorKind};
 use crate::params::{LightDesc, Placement, Rays};
 use glam::{Affine3A, Vec2, Vec3};
 use projector::{Frame, Projection};
@@ -62,12 +62,12 @@ impl Source {
 /// light.
 ///
 /// # Errors
-/// [`LightError::Placement`] when the placement is degenerate.
+/// [`LightErrorKind::Placement`] when the placement is degenerate.
 pub fn window_frame(desc: &LightDesc) -> Result<Frame, LightError> {
     let p = &desc.params;
-    let placement_error = |e: projector::FrameError| LightError::Placement {
-        light: desc.name.clone(),
-        what: e.to_string(),
+    let placement_error = |e: projector::FrameError| {
+        let what = e.to_string();
+        LightError::new(&desc.name, LightErrorKind::Placement { what })
     };
     let frame = match p.placement {
         Placement::LookAt { from, to, up } => Frame::look_at(from, to, up),

@@ -72,7 +72,8 @@ impl Emission {
 /// intensity, ultraviolet, beam exponent, falloff exponent, color.
 ///
 /// # Errors
-/// [`LightError::Invalid`] naming the first key out of range.
+/// [`LightErrorKind::Invalid`](super::error::LightErrorKind::Invalid)
+/// naming the first key out of range.
 pub(super) fn check(light: &str, p: &LightParams) -> Result<(), LightError> {
     for (key, v) in [
         ("intensity", p.intensity),
@@ -81,17 +82,15 @@ pub(super) fn check(light: &str, p: &LightParams) -> Result<(), LightError> {
         ("falloff", p.falloff),
     ] {
         if !(v.is_finite() && v >= 0.0) {
-            return Err(LightError::Invalid {
-                light: light.to_string(),
-                what: format!("`{key}` must be finite and >= 0, got {v}"),
-            });
+            let what = format!("`{key}` must be finite and >= 0, got {v}");
+            return Err(LightError::invalid(light, what));
         }
     }
     if !(p.color.is_finite() && p.color.min_element() >= 0.0) {
-        return Err(LightError::Invalid {
-            light: light.to_string(),
-            what: "`color` must be finite and >= 0".into(),
-        });
+        return Err(LightError::invalid(
+            light,
+            "`color` must be finite and >= 0",
+        ));
     }
     Ok(())
 }

@@ -79,12 +79,22 @@ impl TextureError {
         self
     }
 
-    /// A [`TextureErrorKind::Parameter`] error.
-    pub(crate) fn parameter(name: &'static str, reason: impl Into<String>) -> Self {
-        Self::new(TextureErrorKind::Parameter {
+    /// `Ok` when `ok` (the builder's range test of parameter `name`) holds,
+    /// else a [`TextureErrorKind::Parameter`] error whose reason reads
+    /// "must be `expected`, got `got`".
+    pub(crate) fn check(
+        name: &'static str,
+        ok: bool,
+        expected: impl fmt::Display,
+        got: impl fmt::Display,
+    ) -> Result<(), Self> {
+        if ok {
+            return Ok(());
+        }
+        Err(Self::new(TextureErrorKind::Parameter {
             name,
-            reason: reason.into(),
-        })
+            reason: format!("must be {expected}, got {got}"),
+        }))
     }
 
     /// What went wrong.

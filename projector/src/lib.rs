@@ -80,4 +80,4 @@ pub use frame::{Frame, FrameError, Projected, Projection};
 pub use load::{srgb_to_linear, ColorSpace, ImageCache};
 pub use mip::{Channel, MipImage, Wrap, MAX_SAMPLES};
 pub use noise_texture::{Noise, NoiseMode, MAX_OCTAVES};
-pub use texture::{Blur, Cookie, Slide, Texture};
+pub use texture::{Blur, ColorFilter, Cookie, ImageUse, Matte, ProjectedImage, Slide, Texture};

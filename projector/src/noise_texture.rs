@@ -105,12 +105,8 @@ impl Noise {
     /// # Errors
     /// An `amplitude` parameter error unless finite and >= 0.
     pub fn with_amplitude(mut self, amplitude: f32) -> Result<Self, TextureError> {
-        if !(amplitude.is_finite() && amplitude >= 0.0) {
-            return Err(TextureError::parameter(
-                "amplitude",
-                format!("must be finite and >= 0, got {amplitude}"),
-            ));
-        }
+        let ok = amplitude.is_finite() && amplitude >= 0.0;
+        TextureError::check("amplitude", ok, "finite and >= 0", amplitude)?;
         self.amplitude = amplitude;
         Ok(self)
     }
@@ -121,12 +117,8 @@ impl Noise {
     /// # Errors
     /// A `frequency` parameter error unless finite and > 0.
     pub fn with_frequency(mut self, frequency: f32) -> Result<Self, TextureError> {
-        if !(frequency.is_finite() && frequency > 0.0) {
-            return Err(TextureError::parameter(
-                "frequency",
-                format!("must be finite and > 0, got {frequency}"),
-            ));
-        }
+        let ok = frequency.is_finite() && frequency > 0.0;
+        TextureError::check("frequency", ok, "finite and > 0", frequency)?;
         self.frequency = frequency;
         Ok(self)
     }
@@ -136,12 +128,7 @@ impl Noise {
     /// # Errors
     /// An `offset` parameter error unless finite.
     pub fn with_offset(mut self, offset: Vec2) -> Result<Self, TextureError> {
-        if !offset.is_finite() {
-            return Err(TextureError::parameter(
-                "offset",
-                format!("must be finite, got {offset}"),
-            ));
-        }
+        TextureError::check("offset", offset.is_finite(), "finite", offset)?;
         self.offset = offset;
         Ok(self)
     }
@@ -152,12 +139,13 @@ impl Noise {
     /// # Errors
     /// An `octaves` parameter error outside that range.
     pub fn with_octaves(mut self, octaves: u32) -> Result<Self, TextureError> {
-        if !(1..=MAX_OCTAVES).contains(&octaves) {
-            return Err(TextureError::parameter(
-                "octaves",
-                format!("must be in [1, {MAX_OCTAVES}], got {octaves}"),
-            ));
-        }
+        let ok = (1..=MAX_OCTAVES).contains(&octaves);
+        TextureError::check(
+            "octaves",
+            ok,
+            format_args!("in [1, {MAX_OCTAVES}]"),
+            octaves,
+        )?;
         self.octaves = octaves;
         self.fbm = [0, 1, 2].map(|c| build(self.seed, c, octaves));
         Ok(self)

@@ -5,6 +5,7 @@ use crate::error::TextureError;
 use crate::frame::Frame;
 use crate::mip::{Channel, ColorPick, MipImage, Pick, Wrap};
 use glam::{Vec2, Vec3, Vec4};
+use std::fmt;
 use std::sync::Arc;
 
 /// An image placed over a frame's texture coordinates: the image, a wrap
@@ -59,12 +60,8 @@ impl Texture {
     /// A `scale` parameter error unless both components are finite and
     /// non-zero.
     pub fn with_scale(mut self, scale: Vec2) -> Result<Self, TextureError> {
-        if !(scale.is_finite() && scale.x != 0.0 && scale.y != 0.0) {
-            return Err(TextureError::parameter(
-                "scale",
-                format!("must be finite and non-zero, got {scale}"),
-            ));
-        }
+        let ok = scale.is_finite() && scale.x != 0.0 && scale.y != 0.0;
+        TextureError::check("scale", ok, "finite and non-zero", scale)?;
         self.scale = scale;
         self.width_scale = scale.abs().max_element();
         Ok(self)
@@ -76,12 +73,7 @@ impl Texture {
     /// # Errors
     /// An `offset` parameter error unless both components are finite.
     pub fn with_offset(mut self, offset: Vec2) -> Result<Self, TextureError> {
-        if !offset.is_finite() {
-            return Err(TextureError::parameter(
-                "offset",
-                format!("must be finite, got {offset}"),
-            ));
-        }
+        TextureError::check("offset", offset.is_finite(), "finite", offset)?;
         self.offset = offset;
         Ok(self)
     }
@@ -187,27 +179,14 @@ impl Blur {
         far_depth: f32,
     ) -> Result<Self, TextureError> {
         for (name, w) in [("near_blur", near_blur), ("far_blur", far_blur)] {
-            if !(w.is_finite() && w >= 0.0) {
-                return Err(TextureError::parameter(
-                    name,
-                    format!("must be finite and >= 0, got {w}"),
-                ));
-            }
+            TextureError::check(name, w.is_finite() && w >= 0.0, "finite and >= 0", w)?;
         }
         for (name, d) in [("near_depth", near_depth), ("far_depth", far_depth)] {
-            if !d.is_finite() {
-                return Err(TextureError::parameter(
-                    name,
-                    format!("must be finite, got {d}"),
-                ));
-            }
+            TextureError::check(name, d.is_finite(), "finite", d)?;
         }
-        if near_depth > far_depth {
-            return Err(TextureError::parameter(
-                "far_depth",
-                format!("must be >= near_depth ({near_depth}), got {far_depth}"),
-            ));
-        }
+        let ordered = near_depth <= far_depth;
+        let expected = format_args!(">= near_depth ({near_depth})");
+        TextureError::check("far_depth", ordered, expected, far_depth)?;
         Ok(Self {
             near_blur,
             near_depth,
@@ -264,15 +243,87 @@ impl Blur {
     }
 }
 
-fn check_intensity(intensity: f32) -> Result<f32, TextureError> {
-    if (0.0..=1.0).contains(&intensity) {
-        Ok(intensity)
-    } else {
-        Err(TextureError::parameter(
-            "intensity",
-            format!("must be in [0, 1], got {intensity}"),
-        ))
+/// What a [`ProjectedImage`] makes of its image: a matte ([`Matte`], for a
+/// [`Cookie`]) or a color filter ([`ColorFilter`], for a [`Slide`]). Sealed:
+/// those two are all there is.
+pub trait ImageUse: Clone + fmt::Debug + sealed::Sealed {
+    /// A lookup's value: the matte in [0, 1] (`f32`) or the color (`Vec3`).
+    type Value: Copy + fmt::Debug;
+
+    /// The value where nothing projects, for `texture`'s image and wrap
+    /// mode (see [`Texture`]).
+    fn outside(&self, texture: &Texture) -> Self::Value;
+}
+
+mod sealed {
+    /// Keeps [`ImageUse`](super::ImageUse) to this crate's types.
+    pub trait Sealed {}
+    impl Sealed for super::Matte {}
+    impl Sealed for super::ColorFilter {}
+}
+
+/// A cookie's use of its image: one channel, clamped to [0, 1], optionally
+/// inverted (see [`Cookie`]).
+#[derive(Clone, Debug)]
+pub struct Matte {
+    channel: Channel,
+    pick: Pick,
+    invert: bool,
+}
+
+impl Matte {
+    #[inline]
+    fn of(&self, raw: f32) -> f32 {
+        let v = raw.clamp(0.0, 1.0);
+        if self.invert {
+            1.0 - v
+        } else {
+            v
+        }
     }
+}
+
+impl ImageUse for Matte {
+    type Value = f32;
+
+    fn outside(&self, texture: &Texture) -> f32 {
+        self.of(texture.map.outside_pick(self.pick, texture.wrap))
+    }
+}
+
+/// A slide's use of its image: its color, clamped to >= 0 (see [`Slide`]).
+#[derive(Clone, Debug)]
+pub struct ColorFilter {
+    pick: ColorPick,
+}
+
+impl ImageUse for ColorFilter {
+    type Value = Vec3;
+
+    fn outside(&self, texture: &Texture) -> Vec3 {
+        texture
+            .map
+            .outside_color(self.pick, texture.wrap)
+            .max(Vec3::ZERO)
+    }
+}
+
+/// An image projected from the light (or from a frame of its own) with a
+/// strength and a blur that grows with distance: what a [`Cookie`] and a
+/// [`Slide`] share, and so their builder methods and accessors. `U` says
+/// what the image is used for ([`ImageUse`]).
+///
+/// Defaults: the light's frame, intensity 1, [`Wrap::Clamp`], scale (1, 1),
+/// offset (0, 0), no blur.
+#[derive(Clone, Debug)]
+pub struct ProjectedImage<U: ImageUse> {
+    texture: Texture,
+    image_use: U,
+    /// `image_use.outside(&texture)`, kept up to date by the builders.
+    border: U::Value,
+    frame: Option<Frame>,
+    intensity: f32,
+    blur: Blur,
 }
 
 /// A cookie (cucaloris): one channel of an image, projected from the
@@ -290,181 +341,7 @@ fn check_intensity(intensity: f32) -> Result<f32, TextureError> {
 ///
 /// Defaults: the light's frame, intensity 1, no invert, [`Wrap::Clamp`],
 /// scale (1, 1), offset (0, 0), no blur.
-#[derive(Clone, Debug)]
-pub struct Cookie {
-    texture: Texture,
-    channel: Channel,
-    pick: Pick,
-    border: f32,
-    invert: bool,
-    frame: Option<Frame>,
-    intensity: f32,
-    blur: Blur,
-}
-
-impl Cookie {
-    /// A cookie reading `channel` of `map`.
-    ///
-    /// # Errors
-    /// [`TextureErrorKind::MissingChannel`](crate::TextureErrorKind::MissingChannel),
-    /// naming the image's file, when `map` has no such channel.
-    pub fn new(map: Arc<MipImage>, channel: Channel) -> Result<Self, TextureError> {
-        let pick = map.pick(&channel)?;
-        let mut cookie = Self {
-            texture: Texture::new(map),
-            channel,
-            pick,
-            border: 0.0,
-            invert: false,
-            frame: None,
-            intensity: 1.0,
-            blur: Blur::NONE,
-        };
-        cookie.update_border();
-        Ok(cookie)
-    }
-
-    fn update_border(&mut self) {
-        self.border = self.matte(self.texture.map.outside_pick(self.pick, self.texture.wrap));
-    }
-
-    #[inline]
-    fn matte(&self, raw: f32) -> f32 {
-        let v = raw.clamp(0.0, 1.0);
-        if self.invert {
-            1.0 - v
-        } else {
-            v
-        }
-    }
-
-    /// This cookie with its matte inverted (`v` becomes `1 − v`).
-    #[must_use]
-    pub fn with_invert(mut self, invert: bool) -> Self {
-        self.invert = invert;
-        self.update_border();
-        self
-    }
-
-    /// This cookie projected from `frame` instead of the light's frame (a
-    /// "cheated" origin and direction).
-    #[must_use]
-    pub fn with_frame(mut self, frame: Frame) -> Self {
-        self.frame = Some(frame);
-        self
-    }
-
-    /// This cookie applied with strength `intensity`, in [0, 1] (default
-    /// 1).
-    ///
-    /// # Errors
-    /// An `intensity` parameter error outside [0, 1] (or NaN).
-    pub fn with_intensity(mut self, intensity: f32) -> Result<Self, TextureError> {
-        self.intensity = check_intensity(intensity)?;
-        Ok(self)
-    }
-
-    /// This cookie with another wrap mode (see [`Texture::with_wrap`]).
-    #[must_use]
-    pub fn with_wrap(mut self, wrap: Wrap) -> Self {
-        self.texture = self.texture.with_wrap(wrap);
-        self.update_border();
-        self
-    }
-
-    /// This cookie with another scale (see [`Texture::with_scale`]).
-    ///
-    /// # Errors
-    /// As [`Texture::with_scale`].
-    pub fn with_scale(mut self, scale: Vec2) -> Result<Self, TextureError> {
-        self.texture = self.texture.with_scale(scale)?;
-        Ok(self)
-    }
-
-    /// This cookie with another offset (see [`Texture::with_offset`]).
-    ///
-    /// # Errors
-    /// As [`Texture::with_offset`].
-    pub fn with_offset(mut self, offset: Vec2) -> Result<Self, TextureError> {
-        self.texture = self.texture.with_offset(offset)?;
-        Ok(self)
-    }
-
-    /// This cookie blurred with distance (see [`Blur`]).
-    #[must_use]
-    pub fn with_blur(mut self, blur: Blur) -> Self {
-        self.blur = blur;
-        self
-    }
-
-    /// The factor the cookie multiplies the light's attenuation by at the
-    /// world point `p_world`, in [0, 1]; projected through the cookie's own
-    /// frame if it has one, else `light_frame`.
-    #[inline]
-    #[must_use]
-    pub fn factor(&self, p_world: Vec3, light_frame: &Frame) -> f32 {
-        if self.intensity == 0.0 {
-            return 1.0;
-        }
-        let frame = self.frame.as_ref().unwrap_or(light_frame);
-        let v = match frame.project(p_world) {
-            Some(q) => self.value(q.st, self.blur.width(q.depth)),
-            None => self.border,
-        };
-        1.0 - self.intensity * (1.0 - v)
-    }
-
-    /// The matte value `v` in [0, 1] (after channel selection, clamping
-    /// and invert; before intensity) at `st` with filter width `width` in
-    /// (s, t) units.
-    #[inline]
-    #[must_use]
-    pub fn value(&self, st: Vec2, width: f32) -> f32 {
-        self.matte(self.texture.sample_pick(self.pick, st, width))
-    }
-
-    /// The matte value where nothing projects (see [`Texture`]).
-    #[must_use]
-    pub fn outside_value(&self) -> f32 {
-        self.border
-    }
-
-    /// The placed image.
-    #[must_use]
-    pub fn texture(&self) -> &Texture {
-        &self.texture
-    }
-
-    /// The channel read.
-    #[must_use]
-    pub fn channel(&self) -> &Channel {
-        &self.channel
-    }
-
-    /// Whether the matte is inverted.
-    #[must_use]
-    pub fn invert(&self) -> bool {
-        self.invert
-    }
-
-    /// The cookie's own frame, if it has one.
-    #[must_use]
-    pub fn frame(&self) -> Option<&Frame> {
-        self.frame.as_ref()
-    }
-
-    /// The strength, in [0, 1].
-    #[must_use]
-    pub fn intensity(&self) -> f32 {
-        self.intensity
-    }
-
-    /// The blur.
-    #[must_use]
-    pub fn blur(&self) -> Blur {
-        self.blur
-    }
-}
+pub type Cookie = ProjectedImage<Matte>;
 
 /// A slide: a full-color image projected from the light (or from a frame
 /// of its own) that filters the light's color — the slide projector of
@@ -479,70 +356,53 @@ impl Cookie {
 /// value of the [`Texture`].
 ///
 /// Defaults as for [`Cookie`].
-#[derive(Clone, Debug)]
-pub struct Slide {
-    texture: Texture,
-    pick: ColorPick,
-    border: Vec3,
-    frame: Option<Frame>,
-    intensity: f32,
-    blur: Blur,
-}
+pub type Slide = ProjectedImage<ColorFilter>;
 
-impl Slide {
-    /// A slide of `map`'s color.
-    ///
-    /// # Errors
-    /// [`TextureErrorKind::MissingChannel`](crate::TextureErrorKind::MissingChannel)
-    /// when `map` has neither `R G B` nor `Y` nor a single channel other
-    /// than `A`.
-    pub fn new(map: Arc<MipImage>) -> Result<Self, TextureError> {
-        let pick = map.color_pick()?;
-        let mut slide = Self {
-            texture: Texture::new(map),
-            pick,
-            border: Vec3::ZERO,
+impl<U: ImageUse> ProjectedImage<U> {
+    fn with_use(map: Arc<MipImage>, image_use: U) -> Self {
+        let texture = Texture::new(map);
+        Self {
+            border: image_use.outside(&texture),
+            texture,
+            image_use,
             frame: None,
             intensity: 1.0,
             blur: Blur::NONE,
-        };
-        slide.update_border();
-        Ok(slide)
+        }
     }
 
-    fn update_border(&mut self) {
-        self.border = self
-            .texture
-            .map
-            .outside_color(self.pick, self.texture.wrap)
-            .max(Vec3::ZERO);
-    }
-
-    /// This slide projected from `frame` instead of the light's frame.
+    /// This image projected from `frame` instead of the light's frame (a
+    /// "cheated" origin and direction).
     #[must_use]
     pub fn with_frame(mut self, frame: Frame) -> Self {
         self.frame = Some(frame);
         self
     }
 
-    /// This slide applied with strength `intensity`, in [0, 1] (default 1).
+    /// This image applied with strength `intensity`, in [0, 1] (default 1).
     ///
     /// # Errors
     /// An `intensity` parameter error outside [0, 1] (or NaN).
     pub fn with_intensity(mut self, intensity: f32) -> Result<Self, TextureError> {
-        self.intensity = check_intensity(intensity)?;
+        TextureError::check(
+            "intensity",
+            (0.0..=1.0).contains(&intensity),
+            "in [0, 1]",
+            intensity,
+        )?;
+        self.intensity = intensity;
         Ok(self)
     }
 
-    /// This slide with another wrap mode (see [`Texture::with_wrap`]).
+    /// This image with another wrap mode (see [`Texture::with_wrap`]).
     #[must_use]
     pub fn with_wrap(mut self, wrap: Wrap) -> Self {
         self.texture = self.texture.with_wrap(wrap);
-        self.update_border();
+        self.border = self.image_use.outside(&self.texture);
         self
     }
 
-    /// This slide with another scale (see [`Texture::with_scale`]).
+    /// This image with another scale (see [`Texture::with_scale`]).
     ///
     /// # Errors
     /// As [`Texture::with_scale`].
@@ -551,7 +411,7 @@ impl Slide {
         Ok(self)
     }
 
-    /// This slide with another offset (see [`Texture::with_offset`]).
+    /// This image with another offset (see [`Texture::with_offset`]).
     ///
     /// # Errors
     /// As [`Texture::with_offset`].
@@ -560,44 +420,29 @@ impl Slide {
         Ok(self)
     }
 
-    /// This slide blurred with distance (see [`Blur`]).
+    /// This image blurred with distance (see [`Blur`]).
     #[must_use]
     pub fn with_blur(mut self, blur: Blur) -> Self {
         self.blur = blur;
         self
     }
 
-    /// The filter the slide multiplies the light's color by at `p_world`
-    /// (each channel >= 0); projected through the slide's own frame if it
-    /// has one, else `light_frame`.
+    /// The value at the world point `p_world`: `lookup(st, width)` at its
+    /// (s, t) and the blur width at its depth, through the image's own
+    /// frame if it has one, else `light_frame`; the outside value where
+    /// nothing projects.
     #[inline]
-    #[must_use]
-    pub fn filter(&self, p_world: Vec3, light_frame: &Frame) -> Vec3 {
-        if self.intensity == 0.0 {
-            return Vec3::ONE;
-        }
+    fn at(
+        &self,
+        p_world: Vec3,
+        light_frame: &Frame,
+        lookup: impl FnOnce(Vec2, f32) -> U::Value,
+    ) -> U::Value {
         let frame = self.frame.as_ref().unwrap_or(light_frame);
-        let c = match frame.project(p_world) {
-            Some(q) => self.color(q.st, self.blur.width(q.depth)),
+        match frame.project(p_world) {
+            Some(q) => lookup(q.st, self.blur.width(q.depth)),
             None => self.border,
-        };
-        Vec3::ONE + (c - Vec3::ONE) * self.intensity
-    }
-
-    /// The image color `c` (>= 0, before intensity) at `st` with filter
-    /// width `width` in (s, t) units.
-    #[inline]
-    #[must_use]
-    pub fn color(&self, st: Vec2, width: f32) -> Vec3 {
-        self.texture
-            .sample_color(self.pick, st, width)
-            .max(Vec3::ZERO)
-    }
-
-    /// The color where nothing projects (see [`Texture`]).
-    #[must_use]
-    pub fn outside_color(&self) -> Vec3 {
-        self.border
+        }
     }
 
     /// The placed image.
@@ -606,7 +451,7 @@ impl Slide {
         &self.texture
     }
 
-    /// The slide's own frame, if it has one.
+    /// The image's own frame, if it has one.
     #[must_use]
     pub fn frame(&self) -> Option<&Frame> {
         self.frame.as_ref()
@@ -622,5 +467,113 @@ impl Slide {
     #[must_use]
     pub fn blur(&self) -> Blur {
         self.blur
+    }
+}
+
+impl ProjectedImage<Matte> {
+    /// A cookie reading `channel` of `map`.
+    ///
+    /// # Errors
+    /// [`TextureErrorKind::MissingChannel`](crate::TextureErrorKind::MissingChannel),
+    /// naming the image's file, when `map` has no such channel.
+    pub fn new(map: Arc<MipImage>, channel: Channel) -> Result<Self, TextureError> {
+        let pick = map.pick(&channel)?;
+        let matte = Matte {
+            channel,
+            pick,
+            invert: false,
+        };
+        Ok(Self::with_use(map, matte))
+    }
+
+    /// This cookie with its matte inverted (`v` becomes `1 − v`).
+    #[must_use]
+    pub fn with_invert(mut self, invert: bool) -> Self {
+        self.image_use.invert = invert;
+        self.border = self.image_use.outside(&self.texture);
+        self
+    }
+
+    /// The factor the cookie multiplies the light's attenuation by at the
+    /// world point `p_world`, in [0, 1]; projected through the cookie's own
+    /// frame if it has one, else `light_frame`.
+    #[inline]
+    #[must_use]
+    pub fn factor(&self, p_world: Vec3, light_frame: &Frame) -> f32 {
+        if self.intensity == 0.0 {
+            return 1.0;
+        }
+        let v = self.at(p_world, light_frame, |st, width| self.value(st, width));
+        1.0 - self.intensity * (1.0 - v)
+    }
+
+    /// The matte value `v` in [0, 1] (after channel selection, clamping
+    /// and invert; before intensity) at `st` with filter width `width` in
+    /// (s, t) units.
+    #[inline]
+    #[must_use]
+    pub fn value(&self, st: Vec2, width: f32) -> f32 {
+        let m = &self.image_use;
+        m.of(self.texture.sample_pick(m.pick, st, width))
+    }
+
+    /// The matte value where nothing projects (see [`Texture`]).
+    #[must_use]
+    pub fn outside_value(&self) -> f32 {
+        self.border
+    }
+
+    /// The channel read.
+    #[must_use]
+    pub fn channel(&self) -> &Channel {
+        &self.image_use.channel
+    }
+
+    /// Whether the matte is inverted.
+    #[must_use]
+    pub fn invert(&self) -> bool {
+        self.image_use.invert
+    }
+}
+
+impl ProjectedImage<ColorFilter> {
+    /// A slide of `map`'s color.
+    ///
+    /// # Errors
+    /// [`TextureErrorKind::MissingChannel`](crate::TextureErrorKind::MissingChannel)
+    /// when `map` has neither `R G B` nor `Y` nor a single channel other
+    /// than `A`.
+    pub fn new(map: Arc<MipImage>) -> Result<Self, TextureError> {
+        let pick = map.color_pick()?;
+        Ok(Self::with_use(map, ColorFilter { pick }))
+    }
+
+    /// The filter the slide multiplies the light's color by at `p_world`
+    /// (each channel >= 0); projected through the slide's own frame if it
+    /// has one, else `light_frame`.
+    #[inline]
+    #[must_use]
+    pub fn filter(&self, p_world: Vec3, light_frame: &Frame) -> Vec3 {
+        if self.intensity == 0.0 {
+            return Vec3::ONE;
+        }
+        let c = self.at(p_world, light_frame, |st, width| self.color(st, width));
+        Vec3::ONE + (c - Vec3::ONE) * self.intensity
+    }
+
+    /// The image color `c` (>= 0, before intensity) at `st` with filter
+    /// width `width` in (s, t) units.
+    #[inline]
+    #[must_use]
+    pub fn color(&self, st: Vec2, width: f32) -> Vec3 {
+        self.texture
+            .sample_color(self.image_use.pick, st, width)
+            .max(Vec3::ZERO)
+    }
+
+    /// The color where nothing projects (see [`Texture`]).
+    #[must_use]
+    pub fn outside_color(&self) -> Vec3 {
+        self.border
     }
 }

@@ -7,7 +7,7 @@
 use crate::params::{TextureDesc, TextureKind};
 use crate::resources::{frame_of, Resources};
 use glam::Vec3;
-use projector::{Blur, Cookie, Frame, Noise, Slide};
+use projector::{Blur, Cookie, Frame, ImageUse, Noise, ProjectedImage, Slide, TextureError};
 
 /// One compiled texture.
 pub(super) enum Texture {
@@ -40,44 +40,20 @@ pub(super) fn texture(
             .ok_or_else(|| format!("cannot load {}: no image cache", file.display()))?;
         cache.load(file, td.color_space).map_err(|e| e.to_string())
     };
-    let e = |e: projector::TextureError| e.to_string();
+    let e = |e: TextureError| e.to_string();
     Ok(match &td.kind {
         TextureKind::Cookie {
             file,
             channel,
             invert,
         } => {
-            let mut c = Cookie::new(load(file)?, channel.clone())
-                .map_err(e)?
-                .with_invert(*invert)
-                .with_intensity(td.intensity)
-                .map_err(e)?
-                .with_wrap(td.wrap)
-                .with_scale(td.scale)
-                .map_err(e)?
-                .with_offset(td.offset)
-                .map_err(e)?
-                .with_blur(blur);
-            if let Some(f) = own {
-                c = c.with_frame(f);
-            }
-            Texture::Cookie(Box::new(c))
+            let cookie = Cookie::new(load(file)?, channel.clone()).map_err(e)?;
+            let cookie = cookie.with_invert(*invert);
+            Texture::Cookie(Box::new(placed(cookie, td, blur, own).map_err(e)?))
         }
         TextureKind::Slide { file } => {
-            let mut s = Slide::new(load(file)?)
-                .map_err(e)?
-                .with_intensity(td.intensity)
-                .map_err(e)?
-                .with_wrap(td.wrap)
-                .with_scale(td.scale)
-                .map_err(e)?
-                .with_offset(td.offset)
-                .map_err(e)?
-                .with_blur(blur);
-            if let Some(f) = own {
-                s = s.with_frame(f);
-            }
-            Texture::Slide(Box::new(s))
+            let slide = Slide::new(load(file)?).map_err(e)?;
+            Texture::Slide(Box::new(placed(slide, td, blur, own).map_err(e)?))
         }
         TextureKind::Noise {
             amplitude,
@@ -101,6 +77,26 @@ pub(super) fn texture(
             }
             Texture::Noise(Box::new(n), td.intensity.clamp(0.0, 1.0))
         }
+    })
+}
+
+/// `image` with `td`'s intensity, wrap, scale and offset, `blur`, and its
+/// own frame `own` if it has one: what a cookie and a slide share.
+fn placed<U: ImageUse>(
+    image: ProjectedImage<U>,
+    td: &TextureDesc,
+    blur: Blur,
+    own: Option<Frame>,
+) -> Result<ProjectedImage<U>, TextureError> {
+    let image = image
+        .with_intensity(td.intensity)?
+        .with_wrap(td.wrap)
+        .with_scale(td.scale)?
+        .with_offset(td.offset)?
+        .with_blur(blur);
+    Ok(match own {
+        Some(f) => image.with_frame(f),
+        None => image,
     })
 }
 

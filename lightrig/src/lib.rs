@@ -1,36 +1,39 @@
-//! lightrig: the cinematographic light of Barzel's "Lighting Controls for
-//! Computer Cinematography" (JGT 1997), the model Pixar lit *Toy Story*
-//! with — one light, alone, for any renderer. (The `.rig` scene format that
-//! describes a scene of such lights is the document crate, `lightrig-rig`.)
+//! lightrig: one cinematographic light of Barzel's "Lighting Controls for
+//! Computer Cinematography" (JGT 1997), the light model Pixar lit *Toy
+//! Story* with, alone, for any renderer. A light answers one question, as a
+//! RenderMan light shader does (section 3): given a point anywhere in
+//! space, what color arrives there and from which direction. The answer is
+//! Fig. 24 of the paper: the point is taken into the light's own frame
+//! (apex at the origin, looking down +Z) and each feature the light uses
+//! multiplies in its factor — cuton and cutoff, the soft superellipse
+//! shape, blockers, cookies, slides, noise, shadows, distance falloff and
+//! beam distribution — before intensity and color. The crate knows nothing
+//! of files: a renderer fills in a [`LightDesc`] from its own scene (the
+//! `.rig` format is the document crate, `lightrig-rig`), and brings its own
+//! occlusion rays ([`Occluder`]) and images ([`ImageCache`]).
 //!
-//! A light answers one question, as a RenderMan light shader does: given a
-//! point anywhere in space, what color arrives there and from which
-//! direction (section 3). The answer is Fig. 24 of the paper, a short chain
-//! of factors computed in the light's own frame (apex at the origin,
-//! looking down +Z):
+//! The key design decision is the paper's own (section 3, specialized
+//! shaders): a light is *compiled* once ([`Light::compile`],
+//! [`Light::compile_with`]) into the list of stages it actually uses, in
+//! the order of Fig. 24, so that a feature that is off costs nothing, and
+//! everything that evaluates the light reads that one list:
+//! [`Light::illuminate`] multiplies in each stage's factor and stops as
+//! soon as nothing gets through; [`Light::illuminate_lanes`] runs the same
+//! stages at 8 points at once ([`PointLanes`] in, [`IlluminationLanes`]
+//! out), in SIMD lanes where a stage has a lane form, with the same values
+//! bit for bit; [`Light::probe`] reports every factor on its own (a light
+//! meter for the artist, `lightrig probe`); [`Light::ray_span`] bounds
+//! where along a ray the light can be non-zero (where fog integrates). The
+//! source follows the figure: a file per box (placement and light space,
+//! cuton/cutoff, shape, blockers, textures, shadows, falloff and beam, the
+//! light's properties), the stage list built in `light/compile.rs`, its
+//! evaluation in `light/evaluate.rs`.
 //!
-//! ```text
-//! atten = cuton/cutoff(z) · clipSuperellipse(P1) · cookies · falloff(d) · beam
-//! color = intensity · color · atten · blockers · slides · noise · shadows
-//! ```
-//!
-//! The key design decision is the paper's own (section 3): a light is
-//! *compiled* once ([`Light::compile`], [`Light::compile_with`]) into the
-//! list of stages it actually uses, in Fig. 24's order, so a feature that is
-//! off costs nothing, and evaluation ([`Light::illuminate`]) stops as soon
-//! as the attenuation reaches zero. A renderer that has many points at once
-//! can hand them over 8 at a time ([`Light::illuminate_lanes`], with
-//! [`PointLanes`] in and [`IlluminationLanes`] out): the same values bit for
-//! bit, with the transform, the shape's quick tests, the blockers, the color
-//! and the direction in SIMD lanes. [`Light::probe`] computes every factor
-//! separately: a light meter for the artist (`lightrig probe`).
-//!
-//! The crate is built from the workspace's math crates: the soft
+//! The features come from the workspace's math crates: the soft
 //! superellipse of appendix A (`superellipse`), the edge curves, cuton and
 //! cutoff, beam and the distance falloff of appendix B (`falloff`), the
-//! placeable projection [`projector::Frame`] shared by blockers, textures and
-//! shadow cameras, and depth-map lookups (`shadowmap`). It knows nothing of
-//! files: a renderer fills in a [`LightDesc`] from its own scene.
+//! placeable projection [`projector::Frame`] shared by blockers, textures
+//! and shadow cameras, and depth-map lookups (`shadowmap`).
 //!
 //! # Conventions
 //! - World space is right-handed, Y up. Light space: apex at the origin,

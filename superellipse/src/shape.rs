@@ -137,63 +137,33 @@ impl Superellipse {
         roundness: f32,
         curve: EdgeCurve,
     ) -> Result<Superellipse, Error> {
-        let finite_nonneg = "finite and >= 0";
-        for (name, value) in [("width", width), ("height", height)] {
-            Error::check(
-                name,
-                value,
-                value.is_finite() && value >= 0.0,
-                finite_nonneg,
-            )?;
-        }
+        let nonneg =
+            |name, v: f32| Error::check(name, v, v.is_finite() && v >= 0.0, "finite and >= 0");
+        nonneg("width", width)?;
+        nonneg("height", height)?;
+        // Per side: the radius it extends and its edge.
         let sides = [
-            (
-                "left edge",
-                "left outer radius (radius plus edge)",
-                width,
-                edges.left,
-            ),
-            (
-                "right edge",
-                "right outer radius (radius plus edge)",
-                width,
-                edges.right,
-            ),
-            (
-                "top edge",
-                "top outer radius (radius plus edge)",
-                height,
-                edges.top,
-            ),
-            (
-                "bottom edge",
-                "bottom outer radius (radius plus edge)",
-                height,
-                edges.bottom,
-            ),
+            (width, edges.left),
+            (width, edges.right),
+            (height, edges.top),
+            (height, edges.bottom),
         ];
-        for (name, _, _, value) in sides {
-            Error::check(
-                name,
-                value,
-                value.is_finite() && value >= 0.0,
-                finite_nonneg,
-            )?;
+        const EDGE: [&str; 4] = ["left edge", "right edge", "top edge", "bottom edge"];
+        for (name, &(_, edge)) in EDGE.iter().zip(&sides) {
+            nonneg(name, edge)?;
         }
-        Error::check(
-            "roundness d",
-            roundness,
-            (0.0..=1.0).contains(&roundness),
-            "in [0, 1]",
-        )?;
-        for (_, name, radius, edge) in sides {
+        let d = roundness;
+        Error::check("roundness d", d, (0.0..=1.0).contains(&d), "in [0, 1]")?;
+        const OUTER: [&str; 4] = [
+            "left outer radius (radius plus edge)",
+            "right outer radius (radius plus edge)",
+            "top outer radius (radius plus edge)",
+            "bottom outer radius (radius plus edge)",
+        ];
+        for (name, &(radius, edge)) in OUTER.iter().zip(&sides) {
             let value = radius + edge;
-            Error::check(
-                name,
-                value,
-                value > 0.0 && value.is_finite(),
-                "positive and finite",
-            )?;
+            let ok = value > 0.0 && value.is_finite();
+            Error::check(name, value, ok, "positive and finite")?;
         }
         let outer_pos = Vec2::new(width + edges.left, height + edges.top);
         let outer_neg = Vec2::new(width + edges.right, height + edges.bottom);

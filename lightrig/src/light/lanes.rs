@@ -189,36 +189,14 @@ impl Light {
         let mut dead = 0u32;
         for stage in &self.stages {
             match stage {
-                Stage::Cut(c) => {
-                    let mut a = atten.to_array();
-                    for i in live(dead) {
-                        a[i] *= c.eval(local.2[i]);
-                    }
-                    atten = f32x8::new(a);
-                }
+                Stage::Cut(c) => atten = each_live(atten, dead, &local, |l| c.eval(l.z)),
                 Stage::Shape(s) if !s.truncated => atten *= s.clip_lanes(lx, ly, lz),
-                Stage::Shape(s) => {
-                    let mut a = atten.to_array();
-                    for i in live(dead) {
-                        a[i] *= s.clip(Vec3::new(local.0[i], local.1[i], local.2[i]));
-                    }
-                    atten = f32x8::new(a);
-                }
+                Stage::Shape(s) => atten = each_live(atten, dead, &local, |l| s.clip(l)),
                 Stage::Falloff(f) => {
-                    let mut a = atten.to_array();
-                    for i in live(dead) {
-                        let l = Vec3::new(local.0[i], local.1[i], local.2[i]);
-                        a[i] *= at_point(l, |l| f.factor(l));
-                    }
-                    atten = f32x8::new(a);
+                    atten = each_live(atten, dead, &local, |l| at_point(l, |l| f.factor(l)));
                 }
                 Stage::Beam(b) => {
-                    let mut a = atten.to_array();
-                    for i in live(dead) {
-                        let l = Vec3::new(local.0[i], local.1[i], local.2[i]);
-                        a[i] *= at_point(l, |l| b.factor(l));
-                    }
-                    atten = f32x8::new(a);
+                    atten = each_live(atten, dead, &local, |l| at_point(l, |l| b.factor(l)));
                 }
                 Stage::Blocker(b) => {
                     let f = b.factor_lanes(px, py, pz);
@@ -308,6 +286,22 @@ impl Light {
 fn max_element(r: f32x8, g: f32x8, b: f32x8) -> f32x8 {
     let m = r.cmp_gt(g).blend(r, g);
     m.cmp_gt(b).blend(m, b)
+}
+
+/// `atten` multiplied, in each lane whose bit is clear in `dead`, by
+/// `factor` of the lane's light-space point (`local`, per axis then lane).
+#[inline(always)]
+fn each_live(
+    atten: f32x8,
+    dead: u32,
+    local: &([f32; LANES], [f32; LANES], [f32; LANES]),
+    factor: impl Fn(Vec3) -> f32,
+) -> f32x8 {
+    let mut a = atten.to_array();
+    for i in live(dead) {
+        a[i] *= factor(Vec3::new(local.0[i], local.1[i], local.2[i]));
+    }
+    f32x8::new(a)
 }
 
 /// The lanes whose bit is clear in `dead`, in order.

@@ -159,22 +159,15 @@ impl Shape {
     /// z·slope_out_left` and so on (the rectangle contains the
     /// superellipse for every roundness).
     pub(super) fn bounds(&self) -> [(Vec3, f32); 5] {
-        let left = (
-            self.lamp.x + self.lamp_edges.left,
-            self.slope.x + self.edges.left,
-        );
-        let right = (
-            self.lamp.x + self.lamp_edges.right,
-            self.slope.x + self.edges.right,
-        );
-        let top = (
-            self.lamp.y + self.lamp_edges.top,
-            self.slope.y + self.edges.top,
-        );
-        let bottom = (
-            self.lamp.y + self.lamp_edges.bottom,
-            self.slope.y + self.edges.bottom,
-        );
+        // Per side: (lamp face, slope) of the outer rectangle.
+        let side =
+            |lamp: f32, lamp_edge: f32, slope: f32, edge: f32| (lamp + lamp_edge, slope + edge);
+        let (lamp, slope) = (self.lamp, self.slope);
+        let (le, e) = (self.lamp_edges, self.edges);
+        let left = side(lamp.x, le.left, slope.x, e.left);
+        let right = side(lamp.x, le.right, slope.x, e.right);
+        let top = side(lamp.y, le.top, slope.y, e.top);
+        let bottom = side(lamp.y, le.bottom, slope.y, e.bottom);
         let sh = self.shear;
         [
             (-Vec3::Z, 0.0),

@@ -4,12 +4,14 @@
 //! and a shadow-map lookup), and a light whose features are present but
 //! disabled.
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use glam::{Vec2, Vec3};
 use lightrig::{
-    BlockerDesc, BlockerParams, Channel, ColorSpace, CutParams, ImageCache, Light, LightDesc,
-    LightParams, NoOcclusion, Placement, PointLanes, Resources, ShadowDesc, ShadowMethod,
-    ShapeParams, SideEdges, TextureDesc, TextureKind, Wrap, LANES,
+    BlockerDesc, BlockerParams, Channel, CutParams, ImageCache, Light, LightDesc, LightParams,
+    NoOcclusion, PointLanes, Resources, ShapeParams, SideEdges, TextureKind, LANES,
 };
 use shadowmap::DepthMap;
 use std::hint::black_box;
@@ -30,21 +32,10 @@ fn points(n: usize) -> Vec<Vec3> {
 }
 
 fn desc(params: LightParams, blockers: Vec<String>) -> LightDesc {
+    let from = Vec3::new(1.0, 5.0, 1.0);
     LightDesc {
-        name: "key".into(),
-        enabled: true,
-        params: LightParams {
-            placement: Placement::LookAt {
-                from: Vec3::new(1.0, 5.0, 1.0),
-                to: Vec3::ZERO,
-                up: Vec3::Y,
-            },
-            ..params
-        },
         blockers,
-        include: vec!["*".into()],
-        exclude: vec![],
-        ..LightDesc::default()
+        ..common::key_light(from, Vec3::ZERO, Vec3::Y, params)
     }
 }
 
@@ -79,41 +70,15 @@ fn issue10(blockers: &[BlockerDesc]) -> (Light, tempfile::TempDir) {
     })
     .save(&file)
     .unwrap();
-    let textures = [TextureDesc {
-        name: "checker".into(),
-        kind: TextureKind::Cookie {
+    let textures = [common::texture(
+        "checker",
+        TextureKind::Cookie {
             file,
             channel: Channel::Luminance,
             invert: false,
         },
-        frame: None,
-        intensity: 1.0,
-        wrap: Wrap::Black,
-        scale: Vec2::ONE,
-        offset: Vec2::ZERO,
-        near_blur: 0.0,
-        far_blur: 0.0,
-        near_depth: 0.0,
-        far_depth: 10.0,
-        color_space: ColorSpace::Auto,
-    }];
-    let shadows = [ShadowDesc {
-        name: "key".into(),
-        method: ShadowMethod::Map {
-            resolution: 256,
-            blur: 0.0,
-            samples: 1,
-            bias: 0.01,
-            slope_bias: 0.0,
-            file: None,
-            save: None,
-        },
-        camera: None,
-        density: 1.0,
-        color: Vec3::ZERO,
-        include: vec!["*".into()],
-        exclude: vec![],
-    }];
+    )];
+    let shadows = [common::shadow("key", common::map(256), 1.0, Vec3::ZERO)];
     let mut d = desc(
         LightParams {
             shape: Some(ShapeParams {

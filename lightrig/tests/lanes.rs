@@ -4,33 +4,24 @@
 //! lane, with points inside, on the edges, behind the apex, at the apex
 //! and not finite.
 
+mod common;
+
 use glam::{Vec2, Vec3};
 use lightrig::{
-    BlockerDesc, BlockerParams, BlockerSource, Channel, ColorSpace, CutParams, Illumination,
-    ImageCache, Light, LightDesc, LightParams, NoiseMode, Occluder, Placement, PointLanes, Rays,
-    Resources, ShadowDesc, ShadowMethod, ShadowTarget, ShapeParams, SideEdges, TextureDesc,
-    TextureKind, Wrap, LANES,
+    BlockerDesc, BlockerParams, BlockerSource, Channel, CutParams, Illumination, ImageCache, Light,
+    LightDesc, LightParams, NoiseMode, Occluder, PointLanes, Resources, ShadowMethod, ShadowTarget,
+    ShapeParams, SideEdges, TextureDesc, TextureKind, LANES,
 };
 use proptest::prelude::*;
 use shadowmap::DepthMap;
 use std::sync::Arc;
 
 fn desc(params: LightParams, enabled: bool, blockers: Vec<String>) -> LightDesc {
+    let from = Vec3::new(0.5, 4.0, 0.25);
     LightDesc {
-        name: "key".into(),
         enabled,
-        params: LightParams {
-            placement: Placement::LookAt {
-                from: Vec3::new(0.5, 4.0, 0.25),
-                to: Vec3::ZERO,
-                up: Vec3::Z,
-            },
-            ..params
-        },
         blockers,
-        include: vec!["*".into()],
-        exclude: vec![],
-        ..LightDesc::default()
+        ..common::key_light(from, Vec3::ZERO, Vec3::Z, params)
     }
 }
 
@@ -115,21 +106,13 @@ fn any_light() -> impl Strategy<Value = Light> {
                         cuton_edge: 0.25,
                         ..CutParams::default()
                     },
-                    falloff: alpha,
-                    max_intensity: Some(3.0),
-                    beam_distribution: beam,
-                    rays: if parallel {
-                        Rays::Parallel
-                    } else {
-                        Rays::Radial
-                    },
                     color: if colored {
                         Vec3::new(1.0, 0.5, 0.0)
                     } else {
                         Vec3::ONE
                     },
                     ultraviolet: uv,
-                    ..LightParams::default()
+                    ..common::dropoff(alpha, beam, parallel)
                 };
                 let blockers = match block {
                     0 => vec![],
@@ -336,18 +319,8 @@ fn textures_and_shadows_on_a_dense_grid() {
     .save(&file)
     .unwrap();
     let texture = |name: &str, kind: TextureKind| TextureDesc {
-        name: name.into(),
-        kind,
-        frame: None,
         intensity: 0.8,
-        wrap: Wrap::Black,
-        scale: Vec2::ONE,
-        offset: Vec2::ZERO,
-        near_blur: 0.0,
-        far_blur: 0.0,
-        near_depth: 0.0,
-        far_depth: 10.0,
-        color_space: ColorSpace::Auto,
+        ..common::texture(name, kind)
     };
     let textures = [
         texture(
@@ -371,15 +344,7 @@ fn textures_and_shadows_on_a_dense_grid() {
             },
         ),
     ];
-    let shadow = |name: &str, method: ShadowMethod| ShadowDesc {
-        name: name.into(),
-        method,
-        camera: None,
-        density: 0.9,
-        color: Vec3::new(0.0, 0.2, 0.4),
-        include: vec!["*".into()],
-        exclude: vec![],
-    };
+    let shadow = |name: &str, method| common::shadow(name, method, 0.9, Vec3::new(0.0, 0.2, 0.4));
     let shadows = [
         shadow(
             "map",

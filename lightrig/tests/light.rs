@@ -1,6 +1,8 @@
 //! The light model against worked examples computed by hand from the
 //! paper's formulas, and property tests of ranges and limits.
 
+mod common;
+
 use glam::{Mat4, Vec2, Vec3};
 use lightrig::{
     BlockerDesc, BlockerParams, BlockerSource, CutParams, Light, LightDesc, LightErrorKind,
@@ -11,22 +13,7 @@ use proptest::prelude::*;
 /// A light at the origin looking down world +Z with up +Y: light space is
 /// world space (x = y × z = +X).
 fn desc(params: LightParams) -> LightDesc {
-    LightDesc {
-        name: "key".into(),
-        enabled: true,
-        params: LightParams {
-            placement: Placement::LookAt {
-                from: Vec3::ZERO,
-                to: Vec3::Z,
-                up: Vec3::Y,
-            },
-            ..params
-        },
-        blockers: vec![],
-        include: vec!["*".into()],
-        exclude: vec![],
-        ..LightDesc::default()
-    }
+    common::key_light(Vec3::ZERO, Vec3::Z, Vec3::Y, params)
 }
 
 fn cone() -> LightParams {
@@ -147,13 +134,7 @@ fn distance_falloff_and_clamp() {
 fn beam_distribution_normalized_to_the_edge() {
     let l = light(LightParams {
         beam_distribution: 1.0,
-        shape: Some(ShapeParams {
-            width: 0.5,
-            height: 0.5,
-            edges: SideEdges::symmetric(0.1, 0.1),
-            ..ShapeParams::default()
-        }),
-        ..LightParams::default()
+        ..cone()
     });
     // Window (0.3, 0): cos(pi/2 · atan(0.3)/atan(0.6)) = 0.66212.
     let f = l.probe(Vec3::new(0.6, 0.0, 2.0)).factors;
@@ -436,15 +417,7 @@ fn any_params() -> impl Strategy<Value = LightParams> {
                         cutoff_edge: cut_edge,
                         ..CutParams::default()
                     },
-                    falloff: alpha,
-                    max_intensity: Some(3.0),
-                    beam_distribution: beam,
-                    rays: if parallel {
-                        Rays::Parallel
-                    } else {
-                        Rays::Radial
-                    },
-                    ..LightParams::default()
+                    ..common::dropoff(alpha, beam, parallel)
                 }
             },
         )

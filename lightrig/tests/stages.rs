@@ -2,11 +2,13 @@
 //! slides and noise projected through the light's frame or a cheated one,
 //! shadow maps, ray-traced shadows through an `Occluder`.
 
+mod common;
+
 use glam::{Vec2, Vec3};
 use lightrig::{
-    Channel, ColorSpace, FrameDesc, Light, LightDesc, LightParams, NoiseMode, Occluder, Placement,
-    Projection, Resources, ShadowDesc, ShadowMethod, ShadowTarget, ShapeParams, SideEdges,
-    TextureDesc, TextureKind, Wrap,
+    Channel, FrameDesc, Light, LightDesc, LightParams, NoiseMode, Occluder, Placement, Projection,
+    Resources, ShadowDesc, ShadowMethod, ShadowTarget, ShapeParams, SideEdges, TextureDesc,
+    TextureKind,
 };
 use projector::ImageCache;
 use shadowmap::DepthMap;
@@ -59,23 +61,6 @@ fn half_png(dir: &std::path::Path, rgb_right: [u8; 3]) -> PathBuf {
     p
 }
 
-fn tex(name: &str, kind: TextureKind) -> TextureDesc {
-    TextureDesc {
-        name: name.into(),
-        kind,
-        frame: None,
-        intensity: 1.0,
-        wrap: Wrap::Black,
-        scale: Vec2::ONE,
-        offset: Vec2::ZERO,
-        near_blur: 0.0,
-        far_blur: 0.0,
-        near_depth: 0.0,
-        far_depth: 10.0,
-        color_space: ColorSpace::Auto,
-    }
-}
-
 fn compile(
     desc: &LightDesc,
     textures: &[TextureDesc],
@@ -105,7 +90,7 @@ fn cookie_pattern_lands_where_the_frame_says() {
     let dir = tempfile::tempdir().unwrap();
     let file = half_png(dir.path(), [255, 255, 255]);
     let cache = ImageCache::new();
-    let cookie = tex(
+    let cookie = common::texture(
         "half",
         TextureKind::Cookie {
             file,
@@ -130,7 +115,7 @@ fn cookie_pattern_lands_where_the_frame_says() {
     let f = l.probe(Vec3::new(0.2, 0.0, 1.0)).factors;
     assert_eq!(f.cookies, 0.0);
     // Inverted, the pattern swaps.
-    let inv = tex(
+    let inv = common::texture(
         "half",
         TextureKind::Cookie {
             file: match &cookie.kind {
@@ -178,7 +163,7 @@ fn slide_filters_color_and_intensity_mixes_it() {
     let cache = ImageCache::new();
     let slide = TextureDesc {
         intensity: 0.5,
-        ..tex("slide", TextureKind::Slide { file })
+        ..common::texture("slide", TextureKind::Slide { file })
     };
     let l = compile(&key(&["slide"], &[]), &[slide], &[], &[], &cache);
     let c = l.illuminate(Vec3::new(-0.2, 0.0, 1.0)).unwrap().color;
@@ -195,7 +180,7 @@ fn slide_filters_color_and_intensity_mixes_it() {
 fn noise_dirties_the_light_and_zero_amplitude_is_clean() {
     let cache = ImageCache::new();
     let noise = |amplitude| {
-        tex(
+        common::texture(
             "dirt",
             TextureKind::Noise {
                 amplitude,
@@ -222,7 +207,7 @@ fn noise_dirties_the_light_and_zero_amplitude_is_clean() {
 #[test]
 fn missing_texture_file_names_it() {
     let cache = ImageCache::new();
-    let t = tex(
+    let t = common::texture(
         "gone",
         TextureKind::Slide {
             file: PathBuf::from("/nonexistent/leaves.png"),
@@ -243,35 +228,10 @@ fn missing_texture_file_names_it() {
     assert!(err.contains("leaves.png") && err.contains("gone"), "{err}");
 }
 
-fn shadow(name: &str, method: ShadowMethod, density: f32, color: Vec3) -> ShadowDesc {
-    ShadowDesc {
-        name: name.into(),
-        method,
-        camera: None,
-        density,
-        color,
-        include: vec!["*".into()],
-        exclude: vec![],
-    }
-}
-
-fn map_method() -> ShadowMethod {
-    ShadowMethod::Map {
-        resolution: 64,
-        blur: 0.0,
-        samples: 1,
-        bias: 0.01,
-        slope_bias: 0.0,
-        file: None,
-        save: None,
-    }
-}
-
-#[test]
-fn shadow_map_translucent_and_colored() {
-    let light = key(&[], &["s"]);
-    let frame = lightrig::window_frame(&light).unwrap();
-    // An occluder at depth 1 over the light's left half (+x, s < 0.5).
+/// A 64 × 64 map from `light`'s window: an occluder at depth 1 over the
+/// light's left half (+x, s < 0.5, texel columns below 32).
+fn half_map(light: &LightDesc) -> Vec<Option<Arc<DepthMap>>> {
+    let frame = lightrig::window_frame(light).unwrap();
     let map = DepthMap::from_fn(
         frame,
         64,
@@ -279,9 +239,15 @@ fn shadow_map_translucent_and_colored() {
         |x, _| if x < 32 { 1.0 } else { f32::INFINITY },
     )
     .unwrap();
-    let maps = vec![Some(Arc::new(map))];
+    vec![Some(Arc::new(map))]
+}
+
+#[test]
+fn shadow_map_translucent_and_colored() {
+    let light = key(&[], &["s"]);
+    let maps = half_map(&light);
     let cache = ImageCache::new();
-    let sd = shadow("s", map_method(), 1.0, Vec3::ZERO);
+    let sd = common::shadow("s", common::map(64), 1.0, Vec3::ZERO);
     let l = compile(&light, &[], &[sd], &maps, &cache);
     assert!(
         l.illuminate(Vec3::new(0.4, 0.0, 2.0)).is_none(),
@@ -289,7 +255,7 @@ fn shadow_map_translucent_and_colored() {
     );
     assert_eq!(red(&l, Vec3::new(0.2, 0.0, 0.5)), 1.0, "in front of it");
     assert_eq!(red(&l, Vec3::new(-0.4, 0.0, 2.0)), 1.0, "beside it");
-    let sd = shadow("s", map_method(), 0.5, Vec3::new(0.0, 0.0, 1.0));
+    let sd = common::shadow("s", common::map(64), 0.5, Vec3::new(0.0, 0.0, 1.0));
     let l = compile(&light, &[], &[sd], &maps, &cache);
     let c = l.illuminate(Vec3::new(0.4, 0.0, 2.0)).unwrap().color;
     assert!((c - Vec3::new(0.5, 0.5, 1.0)).length() < 1e-5, "{c}");
@@ -298,7 +264,7 @@ fn shadow_map_translucent_and_colored() {
             < 1e-5
     );
     // A map shadow without a map is an error, not a silent pass.
-    let sd = shadow("s", map_method(), 1.0, Vec3::ZERO);
+    let sd = common::shadow("s", common::map(64), 1.0, Vec3::ZERO);
     assert!(Light::compile_with(
         &light,
         &Resources {
@@ -339,8 +305,8 @@ fn raytraced_shadows_ask_the_occluder_toward_the_right_origin() {
         bias: 1e-3,
     };
     let shadows = vec![
-        shadow("other", map_method(), 1.0, Vec3::ZERO),
-        shadow("ray", rt.clone(), 1.0, Vec3::ZERO),
+        common::shadow("other", common::map(64), 1.0, Vec3::ZERO),
+        common::shadow("ray", rt.clone(), 1.0, Vec3::ZERO),
     ];
     let cache = ImageCache::new();
     let l = compile(&light, &[], &shadows, &[], &cache);
@@ -378,15 +344,7 @@ fn raytraced_shadows_ask_the_occluder_toward_the_right_origin() {
 #[test]
 fn fog_reads_shadow_maps_with_one_tap() {
     let light = key(&[], &["s"]);
-    let frame = lightrig::window_frame(&light).unwrap();
-    let map = DepthMap::from_fn(
-        frame,
-        64,
-        64,
-        |x, _| if x < 32 { 1.0 } else { f32::INFINITY },
-    )
-    .unwrap();
-    let maps = vec![Some(Arc::new(map))];
+    let maps = half_map(&light);
     let cache = ImageCache::new();
     let blurred = ShadowMethod::Map {
         resolution: 64,
@@ -400,7 +358,7 @@ fn fog_reads_shadow_maps_with_one_tap() {
     let l = compile(
         &light,
         &[],
-        &[shadow("s", blurred, 1.0, Vec3::ZERO)],
+        &[common::shadow("s", blurred, 1.0, Vec3::ZERO)],
         &maps,
         &cache,
     );

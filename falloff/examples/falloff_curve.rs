@@ -44,6 +44,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
+/// How a line is drawn: its color, disc radius (pixels), dashes (`(on,
+/// off)` lengths in pixels) and whether it is clipped to the plot.
+#[derive(Clone, Copy)]
+struct Pen {
+    color: Rgb<u8>,
+    radius: f32,
+    dash: Option<(f32, f32)>,
+    clip: bool,
+}
+
+impl Pen {
+    /// An unclipped pen.
+    fn new(color: Rgb<u8>, radius: f32, dash: Option<(f32, f32)>) -> Self {
+        Self {
+            color,
+            radius,
+            dash,
+            clip: false,
+        }
+    }
+}
+
 /// The whole picture.
 fn draw(clamp: &DistanceFalloff) -> RgbImage {
     let mut canvas = Canvas::new();
@@ -51,10 +73,14 @@ fn draw(clamp: &DistanceFalloff) -> RgbImage {
 
     // Guides: d = L, and the levels K and M.
     let (xl, _) = to_screen(L, 0.0);
-    canvas.line((xl, top), (xl, bottom), GREY, 0.6, Some((4.0, 4.0)), false);
+    canvas.line(
+        (xl, top),
+        (xl, bottom),
+        Pen::new(GREY, 0.6, Some((4.0, 4.0))),
+    );
     for level in [K, M] {
         let (_, y) = to_screen(0.0, level);
-        canvas.line((left, y), (right, y), GREY, 0.6, Some((4.0, 4.0)), false);
+        canvas.line((left, y), (right, y), Pen::new(GREY, 0.6, Some((4.0, 4.0))));
     }
 
     // The plain power law, from where it leaves the top of the plot
@@ -72,15 +98,15 @@ fn draw(clamp: &DistanceFalloff) -> RgbImage {
     );
 
     // Axes, drawn last so that the curves do not cover them.
-    canvas.line((left, bottom), (right, bottom), BLACK, 0.8, None, false);
-    canvas.line((left, top), (left, bottom), BLACK, 0.8, None, false);
+    canvas.line((left, bottom), (right, bottom), Pen::new(BLACK, 0.8, None));
+    canvas.line((left, top), (left, bottom), Pen::new(BLACK, 0.8, None));
     for i in 0..=4 {
         let (x, _) = to_screen(i as f32 * L, 0.0);
-        canvas.line((x, bottom), (x, bottom + 5.0), BLACK, 0.6, None, false);
+        canvas.line((x, bottom), (x, bottom + 5.0), Pen::new(BLACK, 0.6, None));
     }
     for level in [K, M] {
         let (_, y) = to_screen(0.0, level);
-        canvas.line((left - 5.0, y), (left, y), BLACK, 0.6, None, false);
+        canvas.line((left - 5.0, y), (left, y), Pen::new(BLACK, 0.6, None));
     }
 
     // Labels in a tiny hand-made bitmap font.
@@ -143,33 +169,20 @@ impl Canvas {
         }
     }
 
-    /// A straight line, optionally dashed (`(on, off)` lengths in pixels).
-    fn line(
-        &mut self,
-        a: (f32, f32),
-        b: (f32, f32),
-        color: Rgb<u8>,
-        radius: f32,
-        dash: Option<(f32, f32)>,
-        clip: bool,
-    ) {
-        let mut walked = 0.0;
-        self.segment(a, b, color, radius, dash, clip, &mut walked);
+    /// A straight line drawn with `pen`.
+    fn line(&mut self, a: (f32, f32), b: (f32, f32), pen: Pen) {
+        self.segment(a, b, pen, &mut 0.0);
     }
 
-    /// Stamps discs every half pixel from `a` to `b`; `walked` carries the
-    /// arc length so that dashes run on across segments.
-    #[allow(clippy::too_many_arguments)]
-    fn segment(
-        &mut self,
-        a: (f32, f32),
-        b: (f32, f32),
-        color: Rgb<u8>,
-        radius: f32,
-        dash: Option<(f32, f32)>,
-        clip: bool,
-        walked: &mut f32,
-    ) {
+    /// Stamps `pen`'s discs every half pixel from `a` to `b`; `walked`
+    /// carries the arc length so that dashes run on across segments.
+    fn segment(&mut self, a: (f32, f32), b: (f32, f32), pen: Pen, walked: &mut f32) {
+        let Pen {
+            color,
+            radius,
+            dash,
+            clip,
+        } = pen;
         let length = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
         let steps = (length * 2.0).ceil().max(1.0) as usize;
         for k in 0..steps {
@@ -196,12 +209,18 @@ impl Canvas {
         dash: Option<(f32, f32)>,
     ) {
         const SAMPLES: usize = 4000;
+        let pen = Pen {
+            color,
+            radius: 1.4,
+            dash,
+            clip: true,
+        };
         let mut walked = 0.0;
         let mut previous = to_screen(d0, f(d0));
         for k in 1..=SAMPLES {
             let d = d0 + (d1 - d0) * k as f32 / SAMPLES as f32;
             let next = to_screen(d, f(d));
-            self.segment(previous, next, color, 1.4, dash, true, &mut walked);
+            self.segment(previous, next, pen, &mut walked);
             previous = next;
         }
     }

@@ -2,11 +2,13 @@
 //! slides and noise projected through the light's frame or a cheated one,
 //! shadow maps, ray-traced shadows through an `Occluder`.
 
+mod common;
+
 use glam::{Vec2, Vec3};
 use lightrig::{
-    Channel, ColorSpace, FrameDesc, Light, LightDesc, LightParams, NoiseMode, Occluder, Placement,
-    Projection, Resources, ShadowDesc, ShadowMethod, ShadowTarget, ShapeParams, SideEdges,
-    TextureDesc, TextureKind, Wrap,
+    Channel, FrameDesc, Light, LightDesc, LightParams, NoiseMode, Occluder, Placement, Projection,
+    Resources, ShadowDesc, ShadowMethod, ShadowTarget, ShapeParams, SideEdges, TextureDesc,
+    TextureKind,
 };
 use projector::ImageCache;
 use shadowmap::DepthMap;
@@ -59,23 +61,6 @@ fn half_png(dir: &std::path::Path, rgb_right: [u8; 3]) -> PathBuf {
     p
 }
 
-fn tex(name: &str, kind: TextureKind) -> TextureDesc {
-    TextureDesc {
-        name: name.into(),
-        kind,
-        frame: None,
-        intensity: 1.0,
-        wrap: Wrap::Black,
-        scale: Vec2::ONE,
-        offset: Vec2::ZERO,
-        near_blur: 0.0,
-        far_blur: 0.0,
-        near_depth: 0.0,
-        far_depth: 10.0,
-        color_space: ColorSpace::Auto,
-    }
-}
-
 fn compile(
     desc: &LightDesc,
     textures: &[TextureDesc],
@@ -106,7 +91,7 @@ fn cookie_pattern_lands_where_the_frame_says() {
     let dir = tempfile::tempdir().unwrap();
     let file = half_png(dir.path(), [255, 255, 255]);
     let cache = ImageCache::new();
-    let cookie = tex(
+    let cookie = common::texture(
         "half",
         TextureKind::Cookie {
             file,
@@ -131,7 +116,7 @@ fn cookie_pattern_lands_where_the_frame_says() {
     let f = l.probe(Vec3::new(0.2, 0.0, 1.0)).factors;
     assert_eq!(f.cookies, 0.0);
     // Inverted, the pattern swaps.
-    let inv = tex(
+    let inv = common::texture(
         "half",
         TextureKind::Cookie {
             file: match &cookie.kind {
@@ -179,7 +164,7 @@ fn slide_filters_color_and_intensity_mixes_it() {
     let cache = ImageCache::new();
     let slide = TextureDesc {
         intensity: 0.5,
-        ..tex("slide", TextureKind::Slide { file })
+        ..common::texture("slide", TextureKind::Slide { file })
     };
     let l = compile(&key(&["slide"], &[]), &[slide], &[], &[], &cache);
     let c = l.illuminate(Vec3::new(-0.2, 0.0, 1.0)).unwrap().color;
@@ -196,7 +181,7 @@ fn slide_filters_color_and_intensity_mixes_it() {
 fn noise_dirties_the_light_and_zero_amplitude_is_clean() {
     let cache = ImageCache::new();
     let noise = |amplitude| {
-        tex(
+        common::texture(
             "dirt",
             TextureKind::Noise {
                 amplitude,
@@ -223,7 +208,7 @@ fn noise_dirties_the_light_and_zero_amplitude_is_clean() {
 #[test]
 fn missing_texture_file_names_it() {
     let cache = ImageCache::new();
-    let t = tex(
+    let t = common::texture(
         "gone",
         TextureKind::Slide {
             file: PathBuf::from("/nonexistent/leaves.png"),
@@ -245,35 +230,10 @@ fn missing_texture_file_names_it() {
     assert!(err.contains("leaves.png") && err.contains("gone"), "{err}");
 }
 
-fn shadow(name: &str, method: ShadowMethod, density: f32, color: Vec3) -> ShadowDesc {
-    ShadowDesc {
-        name: name.into(),
-        method,
-        camera: None,
-        density,
-        color,
-        include: vec!["*".into()],
-        exclude: vec![],
-    }
-}
-
-fn map_method() -> ShadowMethod {
-    ShadowMethod::Map {
-        resolution: 64,
-        blur: 0.0,
-        samples: 1,
-        bias: 0.01,
-        slope_bias: 0.0,
-        file: None,
-        save: None,
-    }
-}
-
-#[test]
-fn shadow_map_translucent_and_colored() {
-    let light = key(&[], &["s"]);
-    let frame = lightrig::window_frame(&light).unwrap();
-    // An occluder at depth 1 over the light's left half (+x, s < 0.5).
+/// A 64 × 64 map from `light`'s window: an occluder at depth 1 over the
+/// light's left half (+x, s < 0.5, texel columns below 32).
+fn half_map(light: &LightDesc) -> Vec<Option<Arc<DepthMap>>> {
+    let frame = lightrig::window_frame(light).unwrap();
     let map = DepthMap::from_fn(
         frame,
         64,
@@ -281,9 +241,15 @@ fn shadow_map_translucent_and_colored() {
         |x, _| if x < 32 { 1.0 } else { f32::INFINITY },
     )
     .unwrap();
-    let maps = vec![Some(Arc::new(map))];
+    vec![Some(Arc::new(map))]
+}
+
+#[test]
+fn shadow_map_translucent_and_colored() {
+    let light = key(&[], &["s"]);
+    let maps = half_map(&light);
     let cache = ImageCache::new();
-    let sd = shadow("s", map_method(), 1.0, Vec3::ZERO);
+    let sd = common::shadow("s", common::map(64), 1.0, Vec3::ZERO);
     let l = compile(&light, &[], &[sd], &maps, &cache);
     assert!(
         l.illuminate(Vec3::new(0.4, 0.0, 2.0)).is_none(),
@@ -291,7 +257,7 @@ fn shadow_map_translucent_and_colored() {
     );
     assert_eq!(red(&l, Vec3::new(0.2, 0.0, 0.5)), 1.0, "in front of it");
     assert_eq!(red(&l, Vec3::new(-0.4, 0.0, 2.0)), 1.0, "beside it");
-    let sd = shadow("s", map_method(), 0.5, Vec3::new(0.0, 0.0, 1.0));
+    let sd = common::shadow("s", common::map(64), 0.5, Vec3::new(0.0, 0.0, 1.0));
     let l = compile(&light, &[], &[sd], &maps, &cache);
     let c = l.illuminate(Vec3::new(0.4, 0.0, 2.0)).unwrap().color;
     assert!((c - Vec3::new(0.5, 0.5, 1.0)).length() < 1e-5, "{c}");
@@ -300,7 +266,7 @@ fn shadow_map_translucent_and_colored() {
             < 1e-5
     );
     // A map shadow without a map is an error, not a silent pass.
-    let sd = shadow("s", map_method(), 1.0, Vec3::ZERO);
+    let sd = common::shadow("s", common::map(64), 1.0, Vec3::ZERO);
     assert!(Light::compile_with(
         &light,
         &Resources {
@@ -342,8 +308,8 @@ fn raytraced_shadows_ask_the_occluder_toward_the_right_origin() {
         bias: 1e-3,
     };
     let shadows = vec![
-        shadow("other", map_method(), 1.0, Vec3::ZERO),
-        shadow("ray", rt.clone(), 1.0, Vec3::ZERO),
+        common::shadow("other", common::map(64), 1.0, Vec3::ZERO),
+        common::shadow("ray", rt.clone(), 1.0, Vec3::ZERO),
     ];
     let cache = ImageCache::new();
     let l = compile(&light, &[], &shadows, &[], &cache);
@@ -381,15 +347,7 @@ fn raytraced_shadows_ask_the_occluder_toward_the_right_origin() {
 #[test]
 fn fog_reads_shadow_maps_with_one_tap() {
     let light = key(&[], &["s"]);
-    let frame = lightrig::window_frame(&light).unwrap();
-    let map = DepthMap::from_fn(
-        frame,
-        64,
-        64,
-        |x, _| if x < 32 { 1.0 } else { f32::INFINITY },
-    )
-    .unwrap();
-    let maps = vec![Some(Arc::new(map))];
+    let maps = half_map(&light);
     let cache = ImageCache::new();
     let blurred = ShadowMethod::Map {
         resolution: 64,
@@ -403,23 +361,36 @@ fn fog_reads_shadow_maps_with_one_tap() {
     let l = compile(
         &light,
         &[],
-        &[shadow("s", blurred, 1.0, Vec3::ZERO)],
+        &[common::shadow("s", blurred, 1.0, Vec3::ZERO)],
         &maps,
         &cache,
     );
     let occ = lightrig::NoOcclusion;
-    // Near the shadow's edge the filter blends; the fog's single tap does not.
-    let p = Vec3::new(0.02, 0.0, 2.0);
-    let surface = l.illuminate_with(p, &occ).map_or(0.0, |i| i.color.x);
-    let fog = l.illuminate_fog(p, &occ).map_or(0.0, |i| i.color.x);
-    assert!(
-        surface > 0.0 && surface < 1.0,
-        "the filter blends at the edge: {surface}"
-    );
-    assert!(
-        fog == 0.0 || fog == 1.0 || (fog - surface).abs() > 0.05,
-        "{fog} vs {surface}"
-    );
+    // Light space is world space and nothing but the shadow dims the light
+    // (a full-intensity white window, black shadow of density 1), so what
+    // arrives is the map's visibility. At (x, 0, z) the continuous texel
+    // column is u = (0.5 − 0.5 · (x / z) / 0.5) · 64 − 0.5; columns below
+    // 32 hold the occluder at depth 1, which shadows z = 2. One bilinear
+    // tap between columns 31 and 32 sees u − 31 of the light; the
+    // surface's 64 taps over a footprint 0.2 · 64 = 12.8 columns wide
+    // average that ramp, clamp(t − 31, 0, 1) for t across [u − 6.4, u +
+    // 6.4], to (u + 6.4 − 32 + 0.5) / 12.8 (within the 1/64 of the taps'
+    // stratification).
+    for x in [-0.01f32, 0.0, 0.005, 0.012] {
+        let p = Vec3::new(x, 0.0, 2.0);
+        let u = (0.5 - 0.5 * (x / 2.0) / 0.5) * 64.0 - 0.5;
+        let fog = l.illuminate_fog(p, &occ).map_or(0.0, |i| i.color.x);
+        let surface = l.illuminate_with(p, &occ).map_or(0.0, |i| i.color.x);
+        assert!(
+            (fog - (u - 31.0)).abs() < 1e-4,
+            "fog {fog} at x = {x}, u = {u}"
+        );
+        let blended = (u + 6.4 - 32.0 + 0.5) / 12.8;
+        assert!(
+            (surface - blended).abs() < 1.0 / 64.0 + 1e-4,
+            "surface {surface}, want {blended} at x = {x}"
+        );
+    }
     // Far from the edge both agree.
     for p in [
         Vec3::new(0.4, 0.0, 2.0),

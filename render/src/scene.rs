@@ -17,7 +17,6 @@ use lightrig::{ImageCache, Light, LightDesc};
 use rig::{CameraDesc, Document, PixelFilter, RenderSettings};
 use std::time::Duration;
 
-
 /// One `[[object]]` as the renderer sees it.
 #[derive(Clone, Debug)]
 pub struct SceneObject {

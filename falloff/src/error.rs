@@ -1,4 +1,4 @@
-//! The one error of this crate (and of `superellipse`, which shares it): a
+//! The one error of this crate (and of `superellipse` and `fog`, which share it): a
 //! constructor was given a parameter outside its documented range.
 
 use std::fmt;
@@ -49,7 +49,7 @@ impl Error {
     /// Checks parameter `parameter`: `Ok` when `value` is not NaN and `ok`
     /// holds (the caller's range test), else the error naming it, with
     /// `expected` the range as a phrase. For the constructors of this crate
-    /// and of those that share its error (`superellipse`).
+    /// and of those that share its error (`superellipse`, `fog`).
     ///
     /// # Errors
     /// [`ErrorKind::NotANumber`] for a NaN `value`, else

@@ -76,14 +76,15 @@
 //! ```
 #![deny(missing_docs)]
 
-mod error;
 mod fog;
 mod height;
 mod phase;
 mod sampling;
 mod spans;
 
-pub use error::{Error, ErrorKind};
+/// The parameter error of every constructor here: `falloff`'s, shared by
+/// the math crates (one error shape; see `docs/conventions.md`).
+pub use falloff::{Error, ErrorKind};
 pub use fog::Fog;
 pub use height::HeightFalloff;
 pub use phase::Phase;

@@ -70,14 +70,17 @@
 
 mod error;
 mod frame;
+mod limits;
 mod load;
 mod mip;
 mod noise_texture;
+mod sealed;
 mod texture;
 
 pub use error::{TextureError, TextureErrorKind};
 pub use frame::{Frame, FrameError, Projected, Projection};
+pub use limits::MAX_SAMPLES;
 pub use load::{srgb_to_linear, ColorSpace, ImageCache};
-pub use mip::{Channel, MipImage, Wrap, MAX_SAMPLES};
+pub use mip::{Channel, MipImage, Wrap};
 pub use noise_texture::{Noise, NoiseMode, MAX_OCTAVES};
 pub use texture::{Blur, ColorFilter, Cookie, ImageUse, Matte, ProjectedImage, Slide, Texture};

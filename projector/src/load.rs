@@ -2,7 +2,8 @@
 //! [`ImageCache`] that reads each file once.
 
 use crate::error::{TextureError, TextureErrorKind};
-use crate::mip::{MipImage, MAX_SAMPLES};
+use crate::limits::MAX_SAMPLES;
+use crate::mip::MipImage;
 use std::collections::HashMap;
 use std::io::Cursor;
 use std::path::{Path, PathBuf};

@@ -2,16 +2,11 @@
 //! lookup; [`Wrap`] and [`Channel`].
 
 use crate::error::{TextureError, TextureErrorKind};
+use crate::limits::MAX_SAMPLES;
 use glam::{Vec2, Vec4};
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
-
-/// The most samples (width × height × channels) an image may hold:
-/// 2<sup>27</sup>, 512 MiB of `f32` at mip level 0 (the pyramid adds a
-/// third). Larger files are refused with [`TextureErrorKind::TooLarge`]
-/// rather than exhausting memory.
-pub const MAX_SAMPLES: usize = 1 << 27;
 
 /// Rec. 709 luminance weights of linear R and B (G's is 1 − both).
 const LUMA_R: f32 = 0.2126;

@@ -246,7 +246,7 @@ impl Blur {
 /// What a [`ProjectedImage`] makes of its image: a matte ([`Matte`], for a
 /// [`Cookie`]) or a color filter ([`ColorFilter`], for a [`Slide`]). Sealed:
 /// those two are all there is.
-pub trait ImageUse: Clone + fmt::Debug + sealed::Sealed {
+pub trait ImageUse: Clone + fmt::Debug + crate::sealed::Sealed {
     /// A lookup's value: the matte in [0, 1] (`f32`) or the color (`Vec3`).
     type Value: Copy + fmt::Debug;
 
@@ -255,12 +255,8 @@ pub trait ImageUse: Clone + fmt::Debug + sealed::Sealed {
     fn outside(&self, texture: &Texture) -> Self::Value;
 }
 
-mod sealed {
-    /// Keeps [`ImageUse`](super::ImageUse) to this crate's types.
-    pub trait Sealed {}
-    impl Sealed for super::Matte {}
-    impl Sealed for super::ColorFilter {}
-}
+impl crate::sealed::Sealed for Matte {}
+impl crate::sealed::Sealed for ColorFilter {}
 
 /// A cookie's use of its image: one channel, clamped to [0, 1], optionally
 /// inverted (see [`Cookie`]).

@@ -2,7 +2,8 @@
 //! header: [`DepthMap::write_exr`] documents the layout.
 
 use crate::error::{Error, ErrorKind};
-use crate::map::{DepthMap, MAX_SIZE};
+use crate::limits::MAX_SIZE;
+use crate::map::DepthMap;
 use exr::prelude::{
     read, AnyChannels, AttributeValue, Encoding, FlatSamples, Image, Layer, LayerAttributes,
     MetaData, ReadChannels, ReadLayers, SampleType, SpecificChannels, Text, WritableImage,

@@ -61,11 +61,13 @@
 mod error;
 mod factor;
 mod file;
+mod limits;
 mod lookup;
 mod map;
 
 pub use error::{Error, ErrorKind};
 pub use factor::shadow_factor;
 pub use file::{ATTR_HALF_SIZE, ATTR_PROJECTION, ATTR_SHEAR, ATTR_WORLD_FROM_FRAME, CHANNEL};
+pub use limits::MAX_SIZE;
 pub use lookup::{ShadowFilter, MAX_SAMPLES};
-pub use map::{depth_from_hit, DepthMap, MAX_SIZE};
+pub use map::{depth_from_hit, DepthMap};

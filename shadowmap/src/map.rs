@@ -2,12 +2,9 @@
 //! and the rays that build it.
 
 use crate::error::{Error, ErrorKind};
+use crate::limits::MAX_SIZE;
 use glam::{Vec2, Vec3};
 use projector::{Frame, Projection};
-
-/// The largest side of a depth map, in pixels (16384; a map of that size
-/// holds 1 GiB of depths). Larger sizes, and 0, are errors.
-pub const MAX_SIZE: u32 = 16384;
 
 /// A shadow map: the depth of the nearest occluder through each pixel of a
 /// [`Frame`]'s window.

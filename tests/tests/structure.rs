@@ -32,6 +32,20 @@ fn render_modules_import_in_no_circle() {
     assert_no_circle("render");
 }
 
+#[test]
+fn light_and_math_crates_import_in_no_circle() {
+    for krate in [
+        "lightrig",
+        "superellipse",
+        "falloff",
+        "projector",
+        "shadowmap",
+        "fog",
+    ] {
+        assert_no_circle(krate);
+    }
+}
+
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }

@@ -1,7 +1,8 @@
 //! The fog medium and its single-scattering march.
 
 use crate::height::HeightSteps;
-use crate::{Error, HeightFalloff, Phase, Sampling};
+use crate::{HeightFalloff, Phase, Sampling};
+use falloff::Error;
 use glam::Vec3;
 
 /// A homogeneous (or height-graded) fog that scatters light toward the

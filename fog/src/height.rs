@@ -1,7 +1,7 @@
 //! Exponential height falloff of the fog's density, with its closed-form
 //! optical depth along a ray.
 
-use crate::Error;
+use falloff::Error;
 
 /// Fog that thins out with height: the density at world height `y` is
 ///
@@ -201,7 +201,7 @@ pub(crate) fn phi(k: f32, len: f32) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ErrorKind;
+    use falloff::ErrorKind;
 
     #[test]
     fn new_checks_its_parameters() {

@@ -1,7 +1,7 @@
 //! Phase functions: how much of the light arriving at a fog particle is
 //! scattered toward the viewer, as a function of the angle between the two.
 
-use crate::Error;
+use falloff::Error;
 use std::f32::consts::PI;
 
 /// The angular distribution of the light a fog particle scatters.
@@ -115,7 +115,7 @@ impl Phase {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ErrorKind;
+    use falloff::ErrorKind;
 
     #[test]
     fn isotropic_is_one_over_four_pi() {

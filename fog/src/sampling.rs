@@ -1,6 +1,6 @@
 //! How densely the fog is sampled along a ray.
 
-use crate::Error;
+use falloff::Error;
 
 /// How many light samples the march takes along a ray.
 ///
@@ -77,7 +77,7 @@ impl Sampling {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ErrorKind;
+    use falloff::ErrorKind;
 
     #[test]
     fn validate_refuses_empty_sampling() {

@@ -31,12 +31,13 @@ fn primary_rays(c: &mut Criterion) {
         .collect();
     let mut group = c.benchmark_group("fig02 camera rays, closest hit, 1 thread");
     group.throughput(Throughput::Elements(rays.len() as u64));
-    group.bench_function("Scene::intersect 320x240", |b| {
+    group.bench_function("Geometry::intersect 320x240", |b| {
         b.iter(|| {
             let mut hits = 0u32;
             for r in &rays {
                 hits += u32::from(
                     scene
+                        .geometry()
                         .intersect(r.origin, r.direction, 0.0, f32::INFINITY)
                         .is_some(),
                 );

@@ -1,7 +1,7 @@
 //! Raw ray throughput of the renderer's own BVH against `peer_embree.py`:
 //! the same workload as `../shared/peers/peer_embree.py`, through
-//! [`lightrig_render::Scene::intersect`] (closest hit) and
-//! [`lightrig_render::Scene::occluded_masked`] (shadow rays), and the same rays in
+//! [`lightrig_render::Geometry::intersect`] (closest hit) and
+//! [`lightrig_render::Geometry::occluded_masked`] (shadow rays), and the same rays in
 //! packets through [`lightrig_render::Scene::intersect_packet`] and
 //! [`lightrig_render::Scene::occluded_packet`].
 //!
@@ -156,14 +156,14 @@ trait Tracer: Sync {
 impl Tracer for lightrig_render::Scene {
     #[inline]
     fn closest(&self, o: Vec3, d: Vec3) -> (f32, u32) {
-        match self.intersect(o, d, 0.0, f32::INFINITY) {
+        match self.geometry().intersect(o, d, 0.0, f32::INFINITY) {
             Some(h) => (h.t, h.triangle),
             None => (f32::INFINITY, u32::MAX),
         }
     }
     #[inline]
     fn occluded(&self, o: Vec3, d: Vec3, t_max: f32) -> bool {
-        self.occluded_masked(o, d, t_max, &[true])
+        self.geometry().occluded_masked(o, d, t_max, &[true])
     }
 }
 
@@ -266,9 +266,9 @@ fn workload_cpu(
 fn shadow_rays_of(scene: &lightrig_render::Scene, rays: &[(Vec3, Vec3)]) -> Vec<(Vec3, Vec3, f32)> {
     rays.iter()
         .filter_map(|&(o, d)| {
-            let h = scene.intersect(o, d, 0.0, f32::INFINITY)?;
+            let h = scene.geometry().intersect(o, d, 0.0, f32::INFINITY)?;
             let p = o + d * h.t;
-            let mut n = scene.geometric_normal(h.triangle);
+            let mut n = scene.geometry().geometric_normal(h.triangle);
             if n.dot(d) > 0.0 {
                 n = -n;
             }
@@ -333,7 +333,11 @@ fn packet_shadow_rays(
     let mut of_pixel = vec![usize::MAX; rays.len()];
     let mut k = 0;
     for (i, &(o, d)) in rays.iter().enumerate() {
-        if scene.intersect(o, d, 0.0, f32::INFINITY).is_some() {
+        if scene
+            .geometry()
+            .intersect(o, d, 0.0, f32::INFINITY)
+            .is_some()
+        {
             of_pixel[i] = k;
             k += 1;
         }
@@ -464,7 +468,9 @@ fn check_packets(
     let key = |h: Option<lightrig_render::scene::Hit>| h.map(|h| (h.t.to_bits(), h.triangle));
     let mut bad = 0;
     for (r, &h) in prays.iter().zip(hits) {
-        let single = scene.intersect(r.origin, r.direction, r.t_min, r.t_max);
+        let single = scene
+            .geometry()
+            .intersect(r.origin, r.direction, r.t_min, r.t_max);
         if key(single) != key(h) {
             if bad < 5 {
                 eprintln!("packet mismatch: {r:?}: single {single:?}, packet {h:?}");
@@ -474,7 +480,9 @@ fn check_packets(
     }
     let mut bad_shadow = 0;
     for (r, &o) in pshadow.iter().zip(occl) {
-        let single = scene.occluded_masked(r.origin, r.direction, r.t_max, &[true]);
+        let single = scene
+            .geometry()
+            .occluded_masked(r.origin, r.direction, r.t_max, &[true]);
         if single != o {
             if bad_shadow < 5 {
                 eprintln!("packet shadow mismatch: {r:?}: single {single}, packet {o}");
@@ -857,9 +865,9 @@ fn variants(
     rays: &[(Vec3, Vec3)],
     shadow: &[(Vec3, Vec3, f32)],
 ) {
-    let tris: Vec<Triangle> = (0..scene.triangle_count())
+    let tris: Vec<Triangle> = (0..scene.geometry().triangle_count())
         .map(|i| {
-            let ([v0, v1, v2], _) = scene.triangle(i);
+            let ([v0, v1, v2], _) = scene.geometry().triangle(i);
             Triangle {
                 v0: v0.into(),
                 v1: v1.into(),

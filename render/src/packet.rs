@@ -3,7 +3,7 @@
 //! shadow rays from neighbouring points toward one light) traverse the tree
 //! together. Each node's box is tested against every ray of the packet at
 //! once (the lanes of an `[f32; N]` that the compiler turns into SSE2, or
-//! AVX in the copy chosen at run time, as [`Scene::intersect`] does), the
+//! AVX in the copy chosen at run time, as [`Geometry::intersect`](crate::Geometry::intersect) does), the
 //! packet descends while any of its active rays hits, and each leaf's
 //! triangles are tested against the active rays in the same lanes. Where
 //! only a few rays of a packet are left in a subtree (deep in a fine mesh,
@@ -16,11 +16,11 @@
 //! fused multiply-add), so every ray gets the same `t`, bit for bit, for
 //! every triangle; the box test is obvhs's `Aabb::intersect_ray`, lane by
 //! lane. Closest hit: the packet keeps, per ray, the smallest `t` found
-//! (over `[t_min, t_max]`, as `Scene::intersect`), and enters a box when the
+//! (over `[t_min, t_max]`, as `Geometry::intersect`), and enters a box when the
 //! ray's entry distance is at most that `t` plus 1/1024 of it (obvhs: when
 //! it is strictly less than `t`), so it finds the smallest `t` over every
 //! triangle the single ray could reach, and more. Two cases are then traced
-//! again alone by [`Scene::intersect`], which gives exactly its answer:
+//! again alone by [`Geometry::intersect`](crate::Geometry::intersect), which gives exactly its answer:
 //! - a tie, where a ray meets two triangles at exactly the same `t` (a
 //!   shared edge, coincident faces): the single ray keeps whichever its
 //!   traversal order reaches first, and the packet's order differs;
@@ -833,7 +833,7 @@ fn occluded<const N: usize>(
 /// One packet of closest hits (`rays.len() <= N`), written to `hits`.
 #[inline(always)]
 fn closest_packet<const N: usize>(scene: &Scene, rays: &[PacketRay], hits: &mut [Option<Hit>]) {
-    let Some((bvh, tris, _)) = scene.bvh_parts() else {
+    let Some((bvh, tris, _)) = scene.geometry().bvh_parts() else {
         hits.fill(None);
         return;
     };
@@ -865,7 +865,9 @@ fn closest_packet<const N: usize>(scene: &Scene, rays: &[PacketRay], hits: &mut 
     let redo = best.tie | bits(&early);
     for (i, (r, h)) in rays.iter().zip(hits.iter_mut()).enumerate() {
         *h = if (redo >> i) & 1 != 0 {
-            scene.intersect(r.origin, r.direction, r.t_min, r.t_max)
+            scene
+                .geometry()
+                .intersect(r.origin, r.direction, r.t_min, r.t_max)
         } else if best.id[i] == u32::MAX {
             None
         } else {
@@ -885,7 +887,7 @@ fn occluded_packet<const N: usize>(
     mask: &[bool],
     out: &mut [bool],
 ) {
-    let Some((bvh, tris, objects)) = scene.bvh_parts() else {
+    let Some((bvh, tris, objects)) = scene.geometry().bvh_parts() else {
         out.fill(false);
         return;
     };
@@ -904,7 +906,9 @@ fn occluded_packet<const N: usize>(
         }
         None => {
             for (r, o) in rays.iter().zip(out) {
-                *o = scene.occluded_masked(r.origin, r.direction, r.t_max, mask);
+                *o = scene
+                    .geometry()
+                    .occluded_masked(r.origin, r.direction, r.t_max, mask);
             }
         }
     }
@@ -946,7 +950,7 @@ fn all_occluded_avx(scene: &Scene, rays: &[PacketRay], mask: &[bool], out: &mut 
 }
 
 impl Scene {
-    /// The closest hit of every ray in `rays`, as [`Scene::intersect`]
+    /// The closest hit of every ray in `rays`, as [`Geometry::intersect`](crate::Geometry::intersect)
     /// would return it (same `t` bit for bit, same triangle), written to
     /// `hits[i]` (`None` on a miss). The rays are traced in packets of
     /// [`PACKET_SIZE`] consecutive rays, so neighbours should be coherent
@@ -967,7 +971,9 @@ impl Scene {
             .is_some_and(|(b, _, _)| b.max_depth > STACK)
         {
             for (r, h) in rays.iter().zip(hits) {
-                *h = self.intersect(r.origin, r.direction, r.t_min, r.t_max);
+                *h = self
+                    .geometry()
+                    .intersect(r.origin, r.direction, r.t_min, r.t_max);
             }
             return;
         }
@@ -980,7 +986,7 @@ impl Scene {
     }
 
     /// Whether each ray of `rays` is blocked by one of the objects marked
-    /// in `mask` (indexed by object, as [`Scene::occluded_masked`]) within
+    /// in `mask` (indexed by object, as [`Geometry::occluded_masked`](crate::Geometry::occluded_masked)) within
     /// `t` in `(0, t_max)` (world units; `t_min` is not used), as
     /// `occluded_masked` answers it, written to `occluded[i]`. Traced in
     /// packets of [`PACKET_SIZE`] consecutive rays (coherent neighbours,
@@ -999,7 +1005,9 @@ impl Scene {
             .is_some_and(|(b, _, _)| b.max_depth > STACK)
         {
             for (r, o) in rays.iter().zip(occluded) {
-                *o = self.occluded_masked(r.origin, r.direction, r.t_max, mask);
+                *o = self
+                    .geometry()
+                    .occluded_masked(r.origin, r.direction, r.t_max, mask);
             }
             return;
         }
@@ -1089,12 +1097,21 @@ mod tests {
         }
         let single: Vec<_> = rays
             .iter()
-            .map(|r| scene.intersect(r.origin, r.direction, r.t_min, r.t_max))
+            .map(|r| {
+                scene
+                    .geometry()
+                    .intersect(r.origin, r.direction, r.t_min, r.t_max)
+            })
             .collect();
         let occl: Vec<_> = rays
             .iter()
             .map(|r| {
-                scene.occluded_masked(r.origin, r.direction, r.t_max, &[true, false, true, true])
+                scene.geometry().occluded_masked(
+                    r.origin,
+                    r.direction,
+                    r.t_max,
+                    &[true, false, true, true],
+                )
             })
             .collect();
         assert!(single.iter().filter(|h| h.is_some()).count() > 1000);

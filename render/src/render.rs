@@ -220,7 +220,8 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
     let mut visibility_setup = Duration::ZERO;
     let mut work = || -> Vec<Tile> {
         // Primary visibility is part of the render (and of its time).
-        let primary = (settings.visibility == Visibility::Raster && scene.triangle_count() > 0)
+        let primary = (settings.visibility == Visibility::Raster
+            && scene.geometry().triangle_count() > 0)
             .then(|| Primary::new(scene, &camera, window, filter.radius()));
         visibility_setup = start.elapsed();
         let ctx = Context {
@@ -463,7 +464,7 @@ impl Context<'_> {
             // Traced visibility: every camera ray of the strip through the
             // BVH in packets of consecutive samples (a pixel's samples, or
             // neighbouring pixels of a row), which give each ray the hit
-            // `Scene::intersect` gives it.
+            // `Geometry::intersect` gives it.
             rays.clear();
             each_position(strip, spp, offsets, |px, py| {
                 let ray = self.camera.ray(px, py);
@@ -608,7 +609,7 @@ impl Context<'_> {
             SampleHit::Traced(hit) => hit,
             SampleHit::Proposed(NO_TRIANGLE) => None,
             SampleHit::Proposed(triangle) => {
-                match scene.intersect_triangle(
+                match scene.geometry().intersect_triangle(
                     triangle,
                     ray.origin,
                     ray.direction,
@@ -618,7 +619,9 @@ impl Context<'_> {
                     Some(t) => Some(Hit { t, triangle }),
                     None => {
                         *bvh_rays += 1;
-                        scene.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)
+                        scene
+                            .geometry()
+                            .intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)
                     }
                 }
             }
@@ -626,7 +629,7 @@ impl Context<'_> {
         let Some(hit) = found else {
             let fog = match scene.fog() {
                 Some(f) => {
-                    let t_end = scene.exit_distance(ray.origin, ray.direction);
+                    let t_end = scene.geometry().exit_distance(ray.origin, ray.direction);
                     f.inscatter(
                         scene.lights(),
                         &occ,
@@ -644,7 +647,7 @@ impl Context<'_> {
         let v = -ray.direction;
         // Face-forward toward the viewer; the shading normal is flipped to
         // the geometric normal's side.
-        let (ng, mut n) = scene.normals(&hit, ray.origin, ray.direction);
+        let (ng, mut n) = scene.geometry().normals(&hit, ray.origin, ray.direction);
         if ng.dot(v) < 0.0 {
             n = -n;
         }
@@ -653,8 +656,8 @@ impl Context<'_> {
             // facing geometric normal rather than from behind.
             n = if ng.dot(v) < 0.0 { -ng } else { ng };
         }
-        let object_index = scene.object_of(hit.triangle);
-        let material = scene.material_of(hit.triangle);
+        let object_index = scene.geometry().object_of(hit.triangle);
+        let material = scene.geometry().material_of(hit.triangle);
         let lights = scene.lights();
         let mut ultraviolet = 0.0;
         // Shadow rays from the surface start off it along its normal.

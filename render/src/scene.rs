@@ -10,9 +10,7 @@ use crate::error::{file_label, RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
 use crate::fogpass::SceneFog;
 use crate::geometry::Geometry;
 pub use crate::geometry::{Hit, BVH_PRESET};
-use crate::shade::Material;
 use crate::shadow::{shadow_pass, SceneOccluder, Shadows};
-use glam::Vec3;
 use lightrig::{ImageCache, Light, LightDesc};
 use rig::{CameraDesc, Document, PixelFilter, RenderSettings};
 use std::time::Duration;
@@ -42,9 +40,8 @@ pub struct SceneStats {
 
 /// A document turned into something to trace. See [`Scene::from_document`].
 ///
-/// The ray queries ([`Scene::intersect`] and the others below) are the
-/// geometry's ([`Scene::geometry`]), here so that the renderer asks the
-/// scene.
+/// Ray queries go to its [`Geometry`] ([`Scene::geometry`]); the scene adds
+/// the shadow maps, the compiled lights, the camera and the settings.
 pub struct Scene {
     geometry: Geometry,
     objects: Vec<SceneObject>,
@@ -162,57 +159,6 @@ impl Scene {
         &self.geometry
     }
 
-    /// [`Geometry::intersect`].
-    #[inline]
-    #[must_use]
-    pub fn intersect(&self, origin: Vec3, direction: Vec3, t_min: f32, t_max: f32) -> Option<Hit> {
-        self.geometry.intersect(origin, direction, t_min, t_max)
-    }
-
-    /// [`Geometry::intersect_masked`].
-    #[inline]
-    #[must_use]
-    pub fn intersect_masked(
-        &self,
-        origin: Vec3,
-        direction: Vec3,
-        t_min: f32,
-        t_max: f32,
-        mask: &[bool],
-    ) -> Option<Hit> {
-        self.geometry
-            .intersect_masked(origin, direction, t_min, t_max, mask)
-    }
-
-    /// [`Geometry::occluded_masked`].
-    #[inline]
-    #[must_use]
-    pub fn occluded_masked(
-        &self,
-        origin: Vec3,
-        direction: Vec3,
-        t_max: f32,
-        mask: &[bool],
-    ) -> bool {
-        self.geometry
-            .occluded_masked(origin, direction, t_max, mask)
-    }
-
-    /// [`Geometry::intersect_triangle`].
-    #[inline]
-    #[must_use]
-    pub fn intersect_triangle(
-        &self,
-        i: u32,
-        origin: Vec3,
-        direction: Vec3,
-        t_min: f32,
-        t_max: f32,
-    ) -> Option<f32> {
-        self.geometry
-            .intersect_triangle(i, origin, direction, t_min, t_max)
-    }
-
     /// The BVH, its triangles (leaf order) and each triangle's object, for
     /// the packet traversal (`crate::packet`); `None` for an empty scene.
     #[inline]
@@ -224,19 +170,6 @@ impl Scene {
         &[u32],
     )> {
         self.geometry.bvh_parts()
-    }
-
-    /// [`Geometry::triangle_count`].
-    #[must_use]
-    pub fn triangle_count(&self) -> usize {
-        self.geometry.triangle_count()
-    }
-
-    /// [`Geometry::triangle`].
-    #[inline]
-    #[must_use]
-    pub fn triangle(&self, i: usize) -> ([Vec3; 3], u32) {
-        self.geometry.triangle(i)
     }
 
     /// The scene's shadows (maps and ray-traced shadow data).
@@ -253,50 +186,10 @@ impl Scene {
         SceneOccluder::new(&self.geometry, &self.shadows)
     }
 
-    /// [`Geometry::bounds`].
-    #[must_use]
-    pub fn bounds(&self) -> (Vec3, Vec3) {
-        self.geometry.bounds()
-    }
-
     /// The scene's fog, if it has any.
     #[must_use]
     pub fn fog(&self) -> Option<&SceneFog> {
         self.fog.as_ref()
-    }
-
-    /// [`Geometry::exit_distance`].
-    #[must_use]
-    pub fn exit_distance(&self, origin: Vec3, direction: Vec3) -> f32 {
-        self.geometry.exit_distance(origin, direction)
-    }
-
-    /// [`Geometry::geometric_normal`].
-    #[inline]
-    #[must_use]
-    pub fn geometric_normal(&self, triangle: u32) -> Vec3 {
-        self.geometry.geometric_normal(triangle)
-    }
-
-    /// [`Geometry::normals`].
-    #[inline]
-    #[must_use]
-    pub fn normals(&self, hit: &Hit, origin: Vec3, direction: Vec3) -> (Vec3, Vec3) {
-        self.geometry.normals(hit, origin, direction)
-    }
-
-    /// Index into [`Scene::objects`] of the object a triangle belongs to.
-    #[inline]
-    #[must_use]
-    pub fn object_of(&self, triangle: u32) -> u32 {
-        self.geometry.object_of(triangle)
-    }
-
-    /// [`Geometry::material_of`].
-    #[inline]
-    #[must_use]
-    pub fn material_of(&self, triangle: u32) -> &Material {
-        self.geometry.material_of(triangle)
     }
 
     /// The objects, in document order (an object's index is its `id`).

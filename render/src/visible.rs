@@ -11,7 +11,7 @@
 //! triangle that covers it.
 //!
 //! The raster only **proposes** a triangle; the renderer confirms it with
-//! the tracer's own ray/triangle test ([`Scene::intersect_triangle`]), so a
+//! the tracer's own ray/triangle test ([`Geometry::intersect_triangle`](crate::Geometry::intersect_triangle)), so a
 //! confirmed sample has the very hit (`t`, triangle, and from them every
 //! shading input) the BVH would have returned. Coverage is conservative:
 //! each edge is pushed out by [`EDGE_SLACK`] pixels, far more than the f32
@@ -138,9 +138,12 @@ impl Primary {
                     out.push(ScreenTri { p, k, triangle }, tiles);
                 }
             };
-        let tris: Binned<ScreenTri> =
-            par_bin(scene.triangle_count(), tiles_x, tiles_y, |i, out| {
-                let (v, _) = scene.triangle(i);
+        let tris: Binned<ScreenTri> = par_bin(
+            scene.geometry().triangle_count(),
+            tiles_x,
+            tiles_y,
+            |i, out| {
+                let (v, _) = scene.geometry().triangle(i);
                 let q = [
                     camera.view_of(v[0]),
                     camera.view_of(v[1]),
@@ -181,7 +184,8 @@ impl Primary {
                         keep(transpose(&poly, 0, j, j + 1), k, i, out);
                     }
                 }
-            });
+            },
+        );
         Self {
             tris,
             empty: if ortho { f32::NEG_INFINITY } else { 0.0 },

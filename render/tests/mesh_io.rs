@@ -901,14 +901,16 @@ fn the_mesh_example_scene_places_both_files() {
     // its apex at (0, 1.38, 0) (slope 0.6 / 0.3).
     let down = Vec3::NEG_Y;
     let hit = scene
+        .geometry()
         .intersect(Vec3::new(0.05, 5.0, 0.05), down, 0.0, f32::INFINITY)
         .expect("the ray hits the pyramid");
-    assert_eq!(scene.object_of(hit.triangle), 2);
+    assert_eq!(scene.geometry().object_of(hit.triangle), 2);
     assert!((hit.t - (5.0 - 1.28)).abs() < 1e-3, "t = {}", hit.t);
     // Beside the pyramid, still on the seat: the stool's top at y = 0.78.
     let hit = scene
+        .geometry()
         .intersect(Vec3::new(0.0, 5.0, 0.37), down, 0.0, f32::INFINITY)
         .expect("the ray hits the seat");
-    assert_eq!(scene.object_of(hit.triangle), 1);
+    assert_eq!(scene.geometry().object_of(hit.triangle), 1);
     assert!((hit.t - (5.0 - 0.78)).abs() < 1e-3, "t = {}", hit.t);
 }

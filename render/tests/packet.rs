@@ -44,13 +44,15 @@ fn key(h: Option<Hit>) -> Option<(u32, u32)> {
 }
 
 /// Traces `rays` as one call (packets of `PACKET_SIZE` consecutive rays)
-/// and compares each with `Scene::intersect`; returns (hits, misses).
+/// and compares each with `Geometry::intersect`; returns (hits, misses).
 fn check_closest(scene: &Scene, rays: &[PacketRay]) -> (usize, usize) {
     let mut hits = vec![None; rays.len()];
     scene.intersect_packet(rays, &mut hits);
     let mut n = (0, 0);
     for (i, (r, &h)) in rays.iter().zip(&hits).enumerate() {
-        let single = scene.intersect(r.origin, r.direction, r.t_min, r.t_max);
+        let single = scene
+            .geometry()
+            .intersect(r.origin, r.direction, r.t_min, r.t_max);
         assert_eq!(
             key(single),
             key(h),
@@ -70,7 +72,9 @@ fn check_occluded(scene: &Scene, rays: &[PacketRay], mask: &[bool]) -> usize {
     let mut occl = vec![false; rays.len()];
     scene.occluded_packet(rays, mask, &mut occl);
     for (i, (r, &o)) in rays.iter().zip(&occl).enumerate() {
-        let single = scene.occluded_masked(r.origin, r.direction, r.t_max, mask);
+        let single = scene
+            .geometry()
+            .occluded_masked(r.origin, r.direction, r.t_max, mask);
         assert_eq!(
             single, o,
             "shadow ray {i} {r:?}: single {single}, packet {o}"
@@ -149,7 +153,7 @@ fn camera_blocks_match_single_rays() {
 #[test]
 fn divergent_rays_partial_packets_and_intervals() {
     let scene = fig02();
-    let (lo, hi) = scene.bounds();
+    let (lo, hi) = scene.geometry().bounds();
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
     let mut rays = Vec::new();
     for _ in 0..6000 {
@@ -161,7 +165,7 @@ fn divergent_rays_partial_packets_and_intervals() {
         );
         let d = rng.unit();
         let mut r = ray(o, d);
-        let single = scene.intersect(o, d, 0.0, f32::INFINITY);
+        let single = scene.geometry().intersect(o, d, 0.0, f32::INFINITY);
         // Intervals: open, cut before / at / after the hit, t_min past the
         // hit, an empty interval, a finite far limit.
         match rng.next() {
@@ -259,12 +263,18 @@ fn exact_ties_resolve_as_single_rays() {
         .iter()
         .filter(|r| {
             scene
+                .geometry()
                 .intersect(r.origin, r.direction, r.t_min, r.t_max)
                 .is_some_and(|h| {
-                    (0..scene.triangle_count() as u32).any(|i| {
+                    (0..scene.geometry().triangle_count() as u32).any(|i| {
                         i != h.triangle
-                            && scene.intersect_triangle(i, r.origin, r.direction, 0.0, h.t)
-                                == Some(h.t)
+                            && scene.geometry().intersect_triangle(
+                                i,
+                                r.origin,
+                                r.direction,
+                                0.0,
+                                h.t,
+                            ) == Some(h.t)
                     })
                 })
         })
@@ -324,8 +334,11 @@ fn occlusion_packets_match_single_rays() {
     // Shadow rays from the camera's hits toward the key, in camera blocks.
     let mut shadow = Vec::new();
     for r in camera_blocks(cam.from, cam.to, 120, 90, 4, 4) {
-        if let Some(h) = scene.intersect(r.origin, r.direction, 0.0, f32::INFINITY) {
-            let mut ng = scene.geometric_normal(h.triangle);
+        if let Some(h) = scene
+            .geometry()
+            .intersect(r.origin, r.direction, 0.0, f32::INFINITY)
+        {
+            let mut ng = scene.geometry().geometric_normal(h.triangle);
             if ng.dot(r.direction) > 0.0 {
                 ng = -ng;
             }
@@ -347,7 +360,7 @@ fn occlusion_packets_match_single_rays() {
     check_occluded(&scene, &shadow, &some);
     // Divergent rays with random lengths, in packets of every size.
     let mut rng = Rng(42);
-    let (lo, hi) = scene.bounds();
+    let (lo, hi) = scene.geometry().bounds();
     let rays: Vec<PacketRay> = (0..5000)
         .map(|_| PacketRay {
             origin: Vec3::new(

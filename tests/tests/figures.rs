@@ -128,6 +128,7 @@ impl Shot {
         let (o, d) = self.ray(i);
         let hit = self
             .scene
+            .geometry()
             .intersect(o, d, 0.0, f32::INFINITY)
             .expect("the pixel's ray hits");
         assert!(
@@ -135,7 +136,10 @@ impl Shot {
             "pixel {i}: depth {depth} but the ray hits at {}",
             hit.t
         );
-        assert_eq!(self.scene.object_of(hit.triangle) as f32, self.frame.id[i]);
+        assert_eq!(
+            self.scene.geometry().object_of(hit.triangle) as f32,
+            self.frame.id[i]
+        );
         Some(o + d * depth)
     }
 
@@ -147,7 +151,7 @@ impl Shot {
             depth
         } else {
             let (o, d) = self.ray(i);
-            self.scene.exit_distance(o, d)
+            self.scene.geometry().exit_distance(o, d)
         }
     }
 
@@ -341,9 +345,15 @@ fn seen_from(shot: &Shot, from: Vec3, i: usize, mask: &[bool]) -> Seen {
         let target = from + o * 0.2;
         let d = target - start;
         let len = d.length();
-        match shot.scene.intersect_masked(start, d / len, 0.0, len, mask) {
+        match shot
+            .scene
+            .geometry()
+            .intersect_masked(start, d / len, 0.0, len, mask)
+        {
             None => lit += 1,
-            Some(hit) if hit.t > 0.1 => blockers.push(shot.scene.object_of(hit.triangle) as usize),
+            Some(hit) if hit.t > 0.1 => {
+                blockers.push(shot.scene.geometry().object_of(hit.triangle) as usize)
+            }
             Some(_) => return Seen::Unsure,
         }
     }

@@ -94,9 +94,11 @@ fn pixel_points(x: u32, y: u32) -> impl Iterator<Item = (f32, f32)> {
 /// object's index and the world point.
 fn see(scene: &Scene, camera: &Camera, px: f32, py: f32) -> Option<(u32, Vec3)> {
     let ray = camera.ray(px, py);
-    let hit = scene.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)?;
+    let hit = scene
+        .geometry()
+        .intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)?;
     Some((
-        scene.object_of(hit.triangle),
+        scene.geometry().object_of(hit.triangle),
         ray.origin + ray.direction * hit.t,
     ))
 }
@@ -1013,6 +1015,7 @@ fn fig08_fog_has_a_flat_core_and_a_graded_edge_between_the_pyramids() {
                 let blocked = pixel_points(px, py).any(|(sx, sy)| {
                     let ray = camera.ray(sx, sy);
                     scene
+                        .geometry()
                         .intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)
                         .is_some_and(|hit| {
                             let q = axes.local(ray.origin + ray.direction * hit.t);

@@ -108,6 +108,17 @@ pub struct RenderArgs {
     #[arg(long, value_enum, value_name = "MODE")]
     pub visibility: Option<VisibilityArg>,
 
+    /// Where the lights are evaluated: `sample` shades every camera sample
+    /// (the reference), `pixel` shades once per surface per pixel
+    /// (RenderMan's shading rate 1: the samples of a pixel that see one
+    /// surface share one shading point, while edges and silhouettes stay
+    /// anti-aliased by every sample). `pixel` makes high sample counts
+    /// cheap: at 16 spp the lights run about once per pixel instead of 16
+    /// times. Overrides the scene's `[render] shading`.
+    /// [default: the scene's `[render] shading`, itself sample by default]
+    #[arg(long, value_enum, value_name = "MODE")]
+    pub shading: Option<ShadingArg>,
+
     /// How the EXR's scanlines are compressed, all lossless: `zip` gives
     /// the smallest files; `rle` writes about twice as fast at about twice
     /// the size, `none` a little faster still at 3 times (1920x1080, 3
@@ -171,6 +182,24 @@ impl From<VisibilityArg> for render::Visibility {
         match v {
             VisibilityArg::Raster => render::Visibility::Raster,
             VisibilityArg::Trace => render::Visibility::Trace,
+        }
+    }
+}
+
+/// `--shading` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ShadingArg {
+    /// Every camera sample is its own shading point.
+    Sample,
+    /// One shading point per surface per pixel.
+    Pixel,
+}
+
+impl From<ShadingArg> for render::Shading {
+    fn from(v: ShadingArg) -> Self {
+        match v {
+            ShadingArg::Sample => render::Shading::Sample,
+            ShadingArg::Pixel => render::Shading::Pixel,
         }
     }
 }
@@ -279,6 +308,9 @@ fn render_frame(
     if let Some(v) = args.visibility {
         doc.render.visibility = v.into();
     }
+    if let Some(v) = args.shading {
+        doc.render.shading = v.into();
+    }
 
     let scene = render::Scene::from_document(&doc).map_err(|e| miette!("{e}"))?;
     let options = RenderOptions {
@@ -359,6 +391,7 @@ mod tests {
             threads: 1,
             crop: None,
             visibility: None,
+            shading: None,
             exr_compression: CompressionArg::Zip,
             half: false,
             quiet: true,

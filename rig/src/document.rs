@@ -83,6 +83,27 @@ pub enum Visibility {
     Trace,
 }
 
+/// Where the renderer evaluates the lights (`[render] shading`): at every
+/// camera sample, or once per surface per pixel.
+///
+/// The pixel filter is applied at resolve, to the samples, in both modes;
+/// only the points at which the lights and the surface's response are
+/// evaluated differ.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Shading {
+    /// Every visibility sample is its own shading point (the default: the
+    /// images every figure and test was made with).
+    #[default]
+    Sample,
+    /// The samples of a pixel that see one surface (same object and
+    /// material, normals within a few degrees, on one tangent plane) merge
+    /// into one shading point at their weighted centroid: RenderMan's
+    /// shading rate 1. Anti-aliasing of edges and silhouettes is kept (each
+    /// sample still resolves through the filter); what is lost is detail of
+    /// the light finer than a pixel.
+    Pixel,
+}
+
 /// The `[render]` table.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RenderSettings {
@@ -98,6 +119,8 @@ pub struct RenderSettings {
     pub background: Vec3,
     /// How camera samples find their surface. Default raster.
     pub visibility: Visibility,
+    /// Where the lights are evaluated. Default sample.
+    pub shading: Shading,
     /// The frames of the shot (`frames = "1-48"`): what a renderer renders
     /// when it is not told which frames, and whose first frame the reader
     /// reads by default. Default `None`: the one frame 1.
@@ -113,6 +136,7 @@ impl Default for RenderSettings {
             filter: PixelFilter::Box,
             background: Vec3::ZERO,
             visibility: Visibility::Raster,
+            shading: Shading::Sample,
             frames: None,
         }
     }

@@ -407,6 +407,7 @@ mod keys {
             filter_radius = 2
             background = [0.1, 0.2, 0.3]
             visibility = "trace"
+            shading = "pixel"
             [camera]
             from = [0, 0, 10]
             to = [0, 0, 0]
@@ -447,6 +448,7 @@ mod keys {
                 filter: PixelFilter::Gaussian { radius: 2.0 },
                 background: Vec3::new(0.1, 0.2, 0.3),
                 visibility: Visibility::Trace,
+                shading: Shading::Pixel,
                 frames: None,
             }
         );
@@ -783,6 +785,20 @@ mod errors {
         );
         assert_eq!(e.help(), Some("did you mean \"card\"?"));
         assert_eq!(spanned(&e), "\"crad\"");
+    }
+
+    #[test]
+    fn shading_is_sample_or_pixel() {
+        assert_eq!(parse("").render.shading, Shading::Sample);
+        assert_eq!(
+            parse("[render]\nshading = \"sample\"\n").render.shading,
+            Shading::Sample
+        );
+        let e = fail("[render]\nspp = 4\nshading = \"pixle\"\n");
+        assert_eq!(e.kind(), ErrorKind::InvalidValue, "{e}");
+        assert_eq!(e.line(), Some(3), "{e}");
+        assert_eq!(e.help(), Some("did you mean \"pixel\"?"), "{e}");
+        assert_eq!(spanned(&e), "\"pixle\"");
     }
 
     #[test]

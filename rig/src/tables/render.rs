@@ -6,7 +6,7 @@ use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
 use super::super::reader::{Arity, Bounds, TableReader, TableSpec, Val};
 use crate::anim::{FrameRange, MAX_FRAME};
-use crate::document::{PixelFilter, RenderSettings, Visibility};
+use crate::document::{PixelFilter, RenderSettings, Shading, Visibility};
 
 /// Why `[render]` values cannot be keyed (the help of that error).
 pub(crate) const CONSTANT: &str =
@@ -23,6 +23,7 @@ pub(crate) const SPEC: TableSpec = TableSpec {
         "filter_radius",
         "background",
         "visibility",
+        "shading",
         "frames",
     ],
     supersedes,
@@ -95,6 +96,12 @@ pub(crate) fn read(mut r: TableReader<'_>) -> Result<RenderSettings, Error> {
             &[("raster", Visibility::Raster), ("trace", Visibility::Trace)],
         )?
         .unwrap_or(d.visibility);
+    let shading = r
+        .word(
+            "shading",
+            &[("sample", Shading::Sample), ("pixel", Shading::Pixel)],
+        )?
+        .unwrap_or(d.shading);
     let frames = r.take("frames").map(|v| read_frames(&v)).transpose()?;
     r.finish()?;
     Ok(RenderSettings {
@@ -104,6 +111,7 @@ pub(crate) fn read(mut r: TableReader<'_>) -> Result<RenderSettings, Error> {
         filter,
         background,
         visibility,
+        shading,
         frames,
     })
 }

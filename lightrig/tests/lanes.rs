@@ -450,3 +450,59 @@ fn textures_and_shadows_on_a_dense_grid() {
     assert!(lit > 2000, "{lit} lit");
     assert!(dimmed.iter().all(|&c| c > 50), "{dimmed:?} of {lit}");
 }
+
+/// An occluder that lets a fixed fraction through everywhere.
+struct Constant(f32);
+
+impl Occluder for Constant {
+    fn visibility(&self, _shadow: usize, _p: Vec3, _target: ShadowTarget) -> f32 {
+        self.0
+    }
+}
+
+/// `illuminate_lanes_each`: each lane's ray-traced shadow is answered by
+/// that lane's own occluder, so lane `i` is `illuminate_with(p_i, occ_i)`
+/// (each lane a different visibility, which a shared occluder could not
+/// give), bit for bit.
+#[test]
+fn each_lane_asks_its_own_occluder() {
+    let shadows = [common::shadow(
+        "traced",
+        ShadowMethod::Raytraced {
+            soft_radius: 0.0,
+            samples: 1,
+            bias: 1e-3,
+        },
+        1.0,
+        Vec3::ZERO,
+    )];
+    let mut light = desc(LightParams::default(), true, vec![]);
+    light.shadows = vec!["traced".into()];
+    let l = Light::compile_with(
+        &light,
+        &Resources {
+            shadows: &shadows,
+            ..Resources::blockers(&[])
+        },
+    )
+    .unwrap();
+    let occluders: Vec<Constant> = (0..LANES).map(|i| Constant(i as f32 / 7.0)).collect();
+    let refs: [&Constant; LANES] = std::array::from_fn(|i| &occluders[i]);
+    // Points on the light's axis (down from the default placement), all lit.
+    let points: Vec<Vec3> = (0..LANES)
+        .map(|i| {
+            let f = lightrig::window_frame(&light).unwrap();
+            f.origin() + f.axis() * (1.0 + i as f32 * 0.25)
+        })
+        .collect();
+    let lanes = l.illuminate_lanes_each(&PointLanes::from_points(&points), &refs);
+    let mut seen = Vec::new();
+    for (i, p) in points.iter().enumerate() {
+        let one = l.illuminate_with(*p, refs[i]);
+        assert_eq!(bits(&lanes.get(i)), bits(&one), "lane {i}");
+        seen.push(one.map_or(0.0, |il| il.color.x));
+    }
+    // Lane 0 sees nothing, lane 7 everything, and the rest in between, in order.
+    assert!(lanes.get(0).is_none() && lanes.get(LANES - 1).is_some());
+    assert!(seen.windows(2).all(|w| w[0] < w[1]), "{seen:?}");
+}

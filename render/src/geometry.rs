@@ -549,6 +549,19 @@ impl Geometry {
         &self.materials[self.tri_material[triangle as usize] as usize]
     }
 
+    /// The index into [`Geometry::materials`] of a triangle's material.
+    #[inline]
+    #[must_use]
+    pub fn material_index_of(&self, triangle: u32) -> u32 {
+        self.tri_material[triangle as usize]
+    }
+
+    /// Every material, in the order of [`Geometry::from_document`]'s doc.
+    #[must_use]
+    pub fn materials(&self) -> &[Material] {
+        &self.materials
+    }
+
     /// Each object's name and `casts_shadows`, in document order.
     #[must_use]
     pub fn objects(&self) -> &[ShadowCaster] {

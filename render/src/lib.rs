@@ -105,7 +105,7 @@ pub use geometry::Geometry;
 pub use output::{write_exr, write_exr_with, write_png, ExrCompression, ExrOptions};
 pub use packet::{PacketRay, PACKET_SIZE};
 pub use render::{render, Frame, LightLayer, RenderOptions, RenderStats, MAX_THREADS};
-pub use scene::{Scene, SceneStats};
 pub use rig::Shading;
+pub use scene::{Scene, SceneStats};
 pub use visible::Visibility;
 pub use window::{Window, TILE};

@@ -106,6 +106,19 @@ impl Light {
         p: &PointLanes,
         occ: &O,
     ) -> IlluminationLanes {
+        self.illuminate_lanes_each(p, &[occ; LANES])
+    }
+
+    /// [`Light::illuminate_lanes`] with an occluder of its own for each
+    /// lane (`occ[i]` answers lane `i`'s ray-traced shadows: e.g. one that
+    /// knows the surface each point lies on): lane `i` is bit for bit
+    /// `illuminate_with(p.point(i), occ[i])`.
+    #[must_use]
+    pub fn illuminate_lanes_each<O: Occluder + ?Sized>(
+        &self,
+        p: &PointLanes,
+        occ: &[&O; LANES],
+    ) -> IlluminationLanes {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has AVX2 (checked just above).
@@ -147,7 +160,7 @@ impl Light {
         p: &PointLanes,
         occ: &O,
     ) -> IlluminationLanes {
-        self.lanes(p, occ)
+        self.lanes(p, &[occ; LANES])
     }
 
     /// [`Light::lanes`] compiled for AVX2.
@@ -159,7 +172,7 @@ impl Light {
     unsafe fn lanes_avx2<O: Occluder + ?Sized>(
         &self,
         p: &PointLanes,
-        occ: &O,
+        occ: &[&O; LANES],
     ) -> IlluminationLanes {
         self.lanes(p, occ)
     }
@@ -169,7 +182,7 @@ impl Light {
     /// once the scalar code would have returned `None` (and its values are
     /// then garbage that nothing reads).
     #[inline(always)]
-    fn lanes<O: Occluder + ?Sized>(&self, p: &PointLanes, occ: &O) -> IlluminationLanes {
+    fn lanes<O: Occluder + ?Sized>(&self, p: &PointLanes, occ: &[&O; LANES]) -> IlluminationLanes {
         let mut out = IlluminationLanes::default();
         if !self.enabled {
             return out;
@@ -213,7 +226,7 @@ impl Light {
                             world: p.point(i),
                             light: Vec3::new(local.0[i], local.1[i], local.2[i]),
                         };
-                        match stage.factor::<false, O>(&at, &self.frame, occ) {
+                        match stage.factor::<false, O>(&at, &self.frame, occ[i]) {
                             Factor::Atten(f) => a[i] *= f,
                             Factor::Color(f) => {
                                 c[0][i] *= f.x;

@@ -2,7 +2,9 @@
 
 use crate::camera::Camera;
 use crate::error::RenderError;
+use crate::geometry::Geometry;
 use crate::packet::PacketRay;
+use crate::points::{PointLight, SampleSurface, ShadingPoints, NO_POINT};
 use crate::sample::{pixel_seed, Filter, Pattern};
 use crate::scene::{Hit, Scene};
 use crate::shadow::SceneOccluder;
@@ -10,6 +12,7 @@ use crate::visible::{Primary, Visibility, NO_TRIANGLE};
 use crate::window::Window;
 use glam::Vec3;
 use rayon::prelude::*;
+use rig::Shading;
 use std::time::{Duration, Instant};
 
 /// Most worker threads a render accepts ([`RenderOptions::threads`]).
@@ -231,6 +234,18 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
             spp: settings.spp,
             background: settings.background,
             primary,
+            shading: settings.shading,
+            lit_by: scene
+                .objects()
+                .iter()
+                .map(|o| {
+                    let mut lit = vec![false; scene.lights().len()];
+                    for &l in &o.lights {
+                        lit[l as usize] = true;
+                    }
+                    lit
+                })
+                .collect(),
         };
         tiles
             .par_iter()
@@ -316,6 +331,10 @@ struct Context<'a> {
     background: Vec3,
     /// Rasterized primary visibility, or `None` to trace every camera ray.
     primary: Option<Primary>,
+    /// Where the lights are evaluated.
+    shading: Shading,
+    /// Per object (document order), per light: whether the light lights it.
+    lit_by: Vec<Vec<bool>>,
 }
 
 /// Calls `f` with every sample's continuous image position in `strip`, in
@@ -335,42 +354,33 @@ fn each_position(strip: Window, spp: usize, offsets: &[(f32, f32)], mut f: impl 
     }
 }
 
-/// What visibility found for the samples of a pixel.
-#[derive(Clone, Copy)]
-enum Found<'b> {
-    /// Each sample's triangle proposed by the raster.
-    Raster(&'b [u32]),
-    /// Each sample's hit, traced in packets.
-    Traced(&'b [Option<Hit>]),
-}
-
-impl Found<'_> {
-    /// Sample `s`'s.
-    #[inline]
-    fn sample(self, s: usize) -> SampleHit {
-        match self {
-            Found::Raster(ids) => SampleHit::Proposed(ids[s]),
-            Found::Traced(hits) => SampleHit::Traced(hits[s]),
-        }
-    }
-}
-
-/// What visibility found for one sample.
-#[derive(Clone, Copy)]
-enum SampleHit {
-    /// The raster's proposed triangle, to confirm ([`NO_TRIANGLE`]: none).
-    Proposed(u32),
-    /// The traced hit.
-    Traced(Option<Hit>),
-}
-
-/// What a camera sample that hits a surface sees (the light shares are
-/// written to a caller's buffer).
-struct SurfaceSample {
-    t: f32,
-    normal: Vec3,
-    object: u32,
-    ultraviolet: f32,
+/// A strip's buffers, reused from strip to strip of a tile.
+#[derive(Default)]
+struct Buffers {
+    /// Each sample's offset from its pixel's centre, pixels.
+    offsets: Vec<(f32, f32)>,
+    /// Each sample's filter weight.
+    weights: Vec<f32>,
+    /// Raster: sample positions, proposed triangles, depth keys.
+    xs: Vec<f32>,
+    ys: Vec<f32>,
+    ids: Vec<u32>,
+    keys: Vec<f32>,
+    /// Traced: the camera rays of the strip.
+    rays: Vec<PacketRay>,
+    /// Each sample's hit.
+    hits: Vec<Option<Hit>>,
+    /// Each sample's surface.
+    surfaces: Vec<SampleSurface>,
+    /// Each sample's shading point, or [`NO_POINT`].
+    point_of: Vec<u32>,
+    points: ShadingPoints,
+    /// Each point's light per light (light-major).
+    lit: Vec<PointLight>,
+    /// One sample's share per light.
+    shares: Vec<Vec3>,
+    /// One pixel's sums per light.
+    sums: Vec<Vec3>,
 }
 
 impl Context<'_> {
@@ -388,128 +398,177 @@ impl Context<'_> {
             ultraviolet: Vec::with_capacity(n),
             fog: Vec::with_capacity(n),
         };
-        let mut shares = vec![Vec3::ZERO; nl];
-        let mut sums = vec![Vec3::ZERO; nl];
+        let mut buffers = Buffers {
+            shares: vec![Vec3::ZERO; nl],
+            sums: vec![Vec3::ZERO; nl],
+            ..Buffers::default()
+        };
         // The tile in strips of whole rows holding at most STRIP_SAMPLES
         // samples (the whole tile up to 64 spp), so that the per-sample
-        // buffers stay small at any spp; each strip is rasterized against
-        // the tile's triangles, which gives the same proposals as the
-        // whole tile would.
+        // buffers and the shading points stay small at any spp; each strip
+        // is rasterized against the tile's triangles, which gives the same
+        // proposals as the whole tile would.
         let spp = self.spp as usize;
         let rows = (STRIP_SAMPLES / (window.width() as usize * spp)).max(1) as u32;
-        let mut offsets = Vec::new();
-        let (mut xs, mut ys, mut ids, mut keys) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-        let mut packet = (Vec::new(), Vec::new());
         for y0 in (window.y0..window.y1).step_by(rows as usize) {
             let strip = Window {
                 y0,
                 y1: (y0 + rows).min(window.y1),
                 ..window
             };
-            self.render_strip(
-                index,
-                strip,
-                &mut offsets,
-                (&mut xs, &mut ys, &mut ids, &mut keys),
-                (&mut packet.0, &mut packet.1),
-                &mut tile,
-                &mut shares,
-                &mut sums,
-            );
+            self.render_strip(index, strip, &mut buffers, &mut tile);
         }
         tile
     }
 
-    /// Renders the rows of `strip` (part of tile `index`) into `tile`,
-    /// reusing the caller's sample buffers.
-    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
-    fn render_strip(
-        &self,
-        index: usize,
-        strip: Window,
-        offsets: &mut Vec<(f32, f32)>,
-        (xs, ys, ids, keys): (&mut Vec<f32>, &mut Vec<f32>, &mut Vec<u32>, &mut Vec<f32>),
-        (rays, hits): (&mut Vec<PacketRay>, &mut Vec<Option<Hit>>),
-        tile: &mut Tile,
-        shares: &mut [Vec3],
-        sums: &mut [Vec3],
-    ) {
+    /// Renders the rows of `strip` (part of tile `index`) into `tile` in
+    /// the four passes: visibility, shading points, lights, resolve.
+    fn render_strip(&self, index: usize, strip: Window, b: &mut Buffers, tile: &mut Tile) {
         // Every sample's offset from its pixel's centre, laid out pixel by
         // pixel (row-major) and sample by sample: the same positions feed
-        // the raster and the shading, in either visibility mode.
+        // the raster, the shading and the filter, in either visibility
+        // mode.
         let spp = self.spp as usize;
         let r = self.filter.radius();
-        offsets.clear();
+        b.offsets.clear();
         for y in strip.y0..strip.y1 {
             for x in strip.x0..strip.x1 {
                 let pattern = Pattern::new(self.spp, pixel_seed(x, y));
                 for s in 0..self.spp {
                     let (u, v) = pattern.sample(s);
-                    offsets.push(((2.0 * u - 1.0) * r, (2.0 * v - 1.0) * r));
+                    b.offsets.push(((2.0 * u - 1.0) * r, (2.0 * v - 1.0) * r));
                 }
             }
         }
-        let rasterized = if let Some(primary) = &self.primary {
-            xs.clear();
-            ys.clear();
-            each_position(strip, spp, offsets, |px, py| {
-                xs.push(px);
-                ys.push(py);
+        b.weights.clear();
+        b.weights
+            .extend(b.offsets.iter().map(|&(dx, dy)| self.filter.weight(dx, dy)));
+
+        // 1. Visibility: each sample's hit.
+        self.visibility(index, strip, b, &mut tile.bvh_rays);
+
+        // Each sample's surface: position, face-forwarded normals, object
+        // and material.
+        b.surfaces.clear();
+        let geometry = self.scene.geometry();
+        let mut k = 0;
+        each_position(strip, spp, &b.offsets, |px, py| {
+            let surface = match b.hits[k] {
+                None => SampleSurface::MISS,
+                Some(hit) => {
+                    let ray = self.camera.ray(px, py);
+                    surface_at(geometry, &hit, ray.origin, ray.direction)
+                }
+            };
+            b.surfaces.push(surface);
+            k += 1;
+        });
+
+        // 2. Shading points.
+        b.points
+            .build(self.shading, spp, &b.surfaces, &b.weights, &mut b.point_of);
+
+        // 3. Lights, over the points.
+        let scene = self.scene;
+        let occ = SceneOccluder::new(scene, scene.shadows());
+        b.points.light(
+            scene.lights(),
+            geometry,
+            &occ,
+            |object, l| self.lit_by[object as usize][l],
+            &mut b.lit,
+        );
+
+        // 4. Resolve, pixel by pixel.
+        let mut k = 0;
+        for y in strip.y0..strip.y1 {
+            for x in strip.x0..strip.x1 {
+                self.resolve_pixel(x, y, k, b, tile);
+                k += spp;
+            }
+        }
+    }
+
+    /// Pass 1: each sample's hit into `b.hits`. Rasterized: the raster's
+    /// proposed triangle ([`NO_TRIANGLE`] is a miss), confirmed by the
+    /// exact ray/triangle test, or, where that rejects it, the BVH's hit
+    /// (counted in `bvh_rays`). Traced: every camera ray of the strip
+    /// through the BVH in packets of consecutive samples (a pixel's
+    /// samples, or neighbouring pixels of a row), which give each ray the
+    /// hit `Geometry::intersect` gives it.
+    fn visibility(&self, index: usize, strip: Window, b: &mut Buffers, bvh_rays: &mut u64) {
+        let spp = self.spp as usize;
+        let geometry = self.scene.geometry();
+        b.hits.clear();
+        if let Some(primary) = &self.primary {
+            b.xs.clear();
+            b.ys.clear();
+            each_position(strip, spp, &b.offsets, |px, py| {
+                b.xs.push(px);
+                b.ys.push(py);
             });
-            ids.clear();
-            ids.resize(xs.len(), NO_TRIANGLE);
-            primary.rasterize(index, strip, self.spp, xs, ys, ids, keys);
-            true
+            b.ids.clear();
+            b.ids.resize(b.xs.len(), NO_TRIANGLE);
+            primary.rasterize(
+                index,
+                strip,
+                self.spp,
+                &b.xs,
+                &b.ys,
+                &mut b.ids,
+                &mut b.keys,
+            );
+            for ((&px, &py), &triangle) in b.xs.iter().zip(&b.ys).zip(&b.ids) {
+                let hit = if triangle == NO_TRIANGLE {
+                    None
+                } else {
+                    let ray = self.camera.ray(px, py);
+                    match geometry.intersect_triangle(
+                        triangle,
+                        ray.origin,
+                        ray.direction,
+                        0.0,
+                        f32::INFINITY,
+                    ) {
+                        Some(t) => Some(Hit { t, triangle }),
+                        None => {
+                            *bvh_rays += 1;
+                            geometry.intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)
+                        }
+                    }
+                };
+                b.hits.push(hit);
+            }
         } else {
-            // Traced visibility: every camera ray of the strip through the
-            // BVH in packets of consecutive samples (a pixel's samples, or
-            // neighbouring pixels of a row), which give each ray the hit
-            // `Geometry::intersect` gives it.
-            rays.clear();
-            each_position(strip, spp, offsets, |px, py| {
+            b.rays.clear();
+            each_position(strip, spp, &b.offsets, |px, py| {
                 let ray = self.camera.ray(px, py);
-                rays.push(PacketRay {
+                b.rays.push(PacketRay {
                     origin: ray.origin,
                     direction: ray.direction,
                     t_min: 0.0,
                     t_max: f32::INFINITY,
                 });
             });
-            hits.clear();
-            hits.resize(rays.len(), None);
-            self.scene.intersect_packet(rays, hits);
-            tile.bvh_rays += rays.len() as u64;
-            false
-        };
-        let mut k = 0;
-        for y in strip.y0..strip.y1 {
-            for x in strip.x0..strip.x1 {
-                let found = if rasterized {
-                    Found::Raster(&ids[k..k + spp])
-                } else {
-                    Found::Traced(&hits[k..k + spp])
-                };
-                self.render_pixel(x, y, &offsets[k..k + spp], found, tile, shares, sums);
-                k += spp;
-            }
+            b.hits.resize(b.rays.len(), None);
+            self.scene.intersect_packet(&b.rays, &mut b.hits);
+            *bvh_rays += b.rays.len() as u64;
         }
     }
 
-    /// Renders pixel `(x, y)` from its samples' `offsets` (pixels, from its
-    /// centre) and what visibility found for each sample.
-    #[allow(clippy::too_many_arguments)]
-    fn render_pixel(
-        &self,
-        x: u32,
-        y: u32,
-        offsets: &[(f32, f32)],
-        found: Found<'_>,
-        tile: &mut Tile,
-        shares: &mut [Vec3],
-        sums: &mut [Vec3],
-    ) {
+    /// Pass 4 for pixel `(x, y)`, whose samples start at `first` in the
+    /// strip's buffers: each sample takes its point's share per light
+    /// (dimmed by the fog's extinction along its ray, plus each light's
+    /// fog along it) through the filter into the beauty, the light layers
+    /// and the AOVs.
+    fn resolve_pixel(&self, x: u32, y: u32, first: usize, b: &mut Buffers, tile: &mut Tile) {
+        let scene = self.scene;
+        let lights = scene.lights();
+        let np = b.points.len();
         let seed = pixel_seed(x, y);
         let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
+        let shares = &mut b.shares;
+        let sums = &mut b.sums;
         sums.fill(Vec3::ZERO);
         let mut beauty = Vec3::ZERO;
         let mut fog_sum = Vec3::ZERO;
@@ -517,24 +576,56 @@ impl Context<'_> {
         // The sample nearest the centre supplies depth, normal and id.
         let mut nearest = f32::INFINITY;
         let (mut depth, mut normal, mut id) = (f32::INFINITY, Vec3::ZERO, -1.0f32);
-        let fog_pattern = self
-            .scene
+        let fog_pattern = scene
             .fog()
             .map(|_| Pattern::new(self.spp, seed ^ 0x5bd1_e995));
-        for (s, &(dx, dy)) in (0..self.spp).zip(offsets) {
-            let w = self.filter.weight(dx, dy);
-            // The fog march's offset: a second, decorrelated stratified
-            // coordinate of the same deterministic pattern (only drawn when
-            // there is fog to march).
-            let jitter = fog_pattern.as_ref().map_or(0.0, |p| p.sample(s).0);
-            let (sample, fog) = self.trace(
-                cx + dx,
-                cy + dy,
-                jitter,
-                found.sample(s as usize),
-                shares,
-                &mut tile.bvh_rays,
-            );
+        let occ = SceneOccluder::new(scene, scene.shadows());
+        for s in 0..self.spp as usize {
+            let k = first + s;
+            let (dx, dy) = b.offsets[k];
+            let w = b.weights[k];
+            let surface = &b.surfaces[k];
+            let point = b.point_of[k];
+            // The point's share of each light (zero on a miss), and its
+            // ultraviolet summed over the lights in light order.
+            let mut sample_uv = 0.0;
+            if point == NO_POINT {
+                shares.fill(Vec3::ZERO);
+            } else {
+                let p = point as usize;
+                for (l, share) in shares.iter_mut().enumerate() {
+                    let lit = &b.lit[l * np + p];
+                    *share = lit.share;
+                    sample_uv += lit.ultraviolet;
+                }
+            }
+            let fog = match scene.fog() {
+                Some(f) => {
+                    // The fog march's offset: a second, decorrelated
+                    // stratified coordinate of the same deterministic
+                    // pattern (only drawn when there is fog to march).
+                    let jitter = fog_pattern.as_ref().map_or(0.0, |p| p.sample(s as u32).0);
+                    let ray = self.camera.ray(cx + dx, cy + dy);
+                    let t_end = if surface.is_hit() {
+                        let tr = f.transmittance(ray.origin, ray.direction, surface.t);
+                        if tr < 1.0 {
+                            shares.iter_mut().for_each(|s| *s *= tr);
+                        }
+                        surface.t
+                    } else {
+                        scene.geometry().exit_distance(ray.origin, ray.direction)
+                    };
+                    f.inscatter(
+                        lights,
+                        &occ,
+                        (ray.origin, ray.direction),
+                        t_end,
+                        jitter,
+                        shares,
+                    )
+                }
+                None => Vec3::ZERO,
+            };
             let d2 = dx * dx + dy * dy;
             fog_sum += w * fog;
             // Light shares (surface light plus each light's fog) add up
@@ -545,25 +636,22 @@ impl Context<'_> {
                 color += *share;
             }
             beauty += w * color;
-            match sample {
-                Some(hit) => {
-                    alpha += w;
-                    ultraviolet += w * hit.ultraviolet;
-                    if d2 < nearest {
-                        nearest = d2;
-                        depth = hit.t;
-                        normal = hit.normal;
-                        id = hit.object as f32;
-                    }
+            if surface.is_hit() {
+                alpha += w;
+                ultraviolet += w * sample_uv;
+                if d2 < nearest {
+                    nearest = d2;
+                    depth = surface.t;
+                    normal = surface.n;
+                    id = surface.object as f32;
                 }
-                None => {
-                    beauty += w * self.background;
-                    if d2 < nearest {
-                        nearest = d2;
-                        depth = f32::INFINITY;
-                        normal = Vec3::ZERO;
-                        id = -1.0;
-                    }
+            } else {
+                beauty += w * self.background;
+                if d2 < nearest {
+                    nearest = d2;
+                    depth = f32::INFINITY;
+                    normal = Vec3::ZERO;
+                    id = -1.0;
                 }
             }
             weights += w;
@@ -580,121 +668,30 @@ impl Context<'_> {
         tile.ultraviolet.push(ultraviolet * norm);
         tile.fog.push(fog_sum * norm);
     }
+}
 
-    /// Traces the camera ray through image position `(px, py)` and shades
-    /// the hit, writing each light's share (its surface light, dimmed by
-    /// fog extinction, plus its fog) into `shares`; returns the surface
-    /// sample (`None` on a miss) and the ray's fog alone.
-    ///
-    /// `found` is what visibility found for the sample: the raster's
-    /// proposed triangle ([`NO_TRIANGLE`] is a miss; a triangle the exact
-    /// ray/triangle test confirms is the hit; one it rejects sends the ray
-    /// through the BVH, counted in `bvh_rays`), or the hit the packet
-    /// traversal already traced.
-    #[inline]
-    fn trace(
-        &self,
-        px: f32,
-        py: f32,
-        jitter: f32,
-        found: SampleHit,
-        shares: &mut [Vec3],
-        bvh_rays: &mut u64,
-    ) -> (Option<SurfaceSample>, Vec3) {
-        let ray = self.camera.ray(px, py);
-        let scene = self.scene;
-        let occ = SceneOccluder::new(scene, scene.shadows());
-        shares.fill(Vec3::ZERO);
-        let found = match found {
-            SampleHit::Traced(hit) => hit,
-            SampleHit::Proposed(NO_TRIANGLE) => None,
-            SampleHit::Proposed(triangle) => {
-                match scene.geometry().intersect_triangle(
-                    triangle,
-                    ray.origin,
-                    ray.direction,
-                    0.0,
-                    f32::INFINITY,
-                ) {
-                    Some(t) => Some(Hit { t, triangle }),
-                    None => {
-                        *bvh_rays += 1;
-                        scene
-                            .geometry()
-                            .intersect(ray.origin, ray.direction, 0.0, f32::INFINITY)
-                    }
-                }
-            }
-        };
-        let Some(hit) = found else {
-            let fog = match scene.fog() {
-                Some(f) => {
-                    let t_end = scene.geometry().exit_distance(ray.origin, ray.direction);
-                    f.inscatter(
-                        scene.lights(),
-                        &occ,
-                        (ray.origin, ray.direction),
-                        t_end,
-                        jitter,
-                        shares,
-                    )
-                }
-                None => Vec3::ZERO,
-            };
-            return (None, fog);
-        };
-        let p = ray.origin + ray.direction * hit.t;
-        let v = -ray.direction;
-        // Face-forward toward the viewer; the shading normal is flipped to
-        // the geometric normal's side.
-        let (ng, mut n) = scene.geometry().normals(&hit, ray.origin, ray.direction);
-        if ng.dot(v) < 0.0 {
-            n = -n;
-        }
-        if n.dot(v) < 0.0 {
-            // A smooth normal bent away from the viewer: shade with the
-            // facing geometric normal rather than from behind.
-            n = if ng.dot(v) < 0.0 { -ng } else { ng };
-        }
-        let object_index = scene.geometry().object_of(hit.triangle);
-        let material = scene.geometry().material_of(hit.triangle);
-        let lights = scene.lights();
-        let mut ultraviolet = 0.0;
-        // Shadow rays from the surface start off it along its normal.
-        let surface = occ.with_normal(ng);
-        for &l in &scene.objects()[object_index as usize].lights {
-            let light = &lights[l as usize];
-            let Some(illumination) = light.illuminate_with(p, &surface) else {
-                continue;
-            };
-            ultraviolet += illumination.ultraviolet;
-            shares[l as usize] = material.shade(light, &illumination, n, v);
-        }
-        let fog = match scene.fog() {
-            Some(f) => {
-                let tr = f.transmittance(ray.origin, ray.direction, hit.t);
-                if tr < 1.0 {
-                    shares.iter_mut().for_each(|s| *s *= tr);
-                }
-                f.inscatter(
-                    lights,
-                    &occ,
-                    (ray.origin, ray.direction),
-                    hit.t,
-                    jitter,
-                    shares,
-                )
-            }
-            None => Vec3::ZERO,
-        };
-        (
-            Some(SurfaceSample {
-                t: hit.t,
-                normal: n,
-                object: object_index,
-                ultraviolet,
-            }),
-            fog,
-        )
+/// What a camera ray `origin + t · direction` sees at `hit`: the shading
+/// normal face-forwarded toward the viewer (flipped to the geometric
+/// normal's side; a smooth normal bent away from the viewer gives way to
+/// the facing geometric normal, rather than shading from behind).
+#[inline]
+fn surface_at(geometry: &Geometry, hit: &Hit, origin: Vec3, direction: Vec3) -> SampleSurface {
+    let p = origin + direction * hit.t;
+    let v = -direction;
+    let (ng, mut n) = geometry.normals(hit, origin, direction);
+    if ng.dot(v) < 0.0 {
+        n = -n;
+    }
+    if n.dot(v) < 0.0 {
+        n = if ng.dot(v) < 0.0 { -ng } else { ng };
+    }
+    SampleSurface {
+        p,
+        n,
+        v,
+        ng,
+        t: hit.t,
+        object: geometry.object_of(hit.triangle),
+        material: geometry.material_index_of(hit.triangle),
     }
 }

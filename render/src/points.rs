@@ -1,0 +1,494 @@
+//! Shading points: the surfaces a tile's camera samples see, once each, as
+//! an indirect framebuffer (REYES's micropolygon grid and Lightspeed's
+//! indirect framebuffer, Ragan-Kelley et al. 2007) between visibility and
+//! the lights.
+//!
+//! A tile is rendered in four passes (see [`crate::render()`]):
+//! 1. **visibility** finds each pixel sample's surface (triangle and
+//!    distance);
+//! 2. **shading points** ([`ShadingPoints::build`]): each sample that hits
+//!    a surface becomes a shading point ([`Shading::Sample`]), or the
+//!    samples of a pixel that see one surface merge into one
+//!    ([`Shading::Pixel`], the rule in [`ShadingPoints::build`]); every
+//!    sample keeps the index of its point;
+//! 3. **lights** ([`ShadingPoints::light`]): each light over all the points
+//!    that its selection lets it light, [`lightrig::LANES`] points at a time
+//!    through [`Light::illuminate_lanes_each`] (the light's compiled stages
+//!    in SIMD lanes), then the material's response, into each point's share
+//!    per light ([`PointLight`]);
+//! 4. **resolve**: each pixel's samples take their points' shares through
+//!    the pixel filter into the beauty, the light layers and the AOVs.
+//!
+//! # Layout
+//! Structure of arrays, one entry per point, so that the lights read
+//! [`lightrig::LANES`] consecutive points as lanes without gathering:
+//! positions `x`, `y`, `z` (world units), unit shading normals `nx`, `ny`,
+//! `nz` (face-forwarded toward the viewer), unit directions toward the
+//! viewer `vx`, `vy`, `vz`, the geometric normal (for the start of
+//! ray-traced shadow rays), the object (index in the document) and the
+//! material (index into [`crate::Geometry::materials`]). Points are sorted
+//! by object, then material, into [`Run`]s, so that a light's selection and
+//! a material are the same for every lane of a chunk but the last of a run.
+//! Every array is padded with [`lightrig::LANES`] copies of the last point,
+//! so a chunk that starts at any point reads whole lanes.
+
+use crate::geometry::Geometry;
+use crate::shade::Material;
+use crate::shadow::SceneOccluder;
+use glam::Vec3;
+use lightrig::{Light, PointLanes, LANES};
+use rig::Shading;
+
+/// A sample's point index when it sees no surface.
+pub const NO_POINT: u32 = u32::MAX;
+
+/// The cosine of the largest angle between the shading normals of two
+/// samples that [`Shading::Pixel`] merges (8 degrees).
+pub const MERGE_COS: f32 = 0.990_268;
+
+/// The largest distance of a sample's hit from the tangent plane of the
+/// first sample of its point, as a fraction of the first sample's distance
+/// from the camera, that [`Shading::Pixel`] merges (about two pixel
+/// footprints at 1920 pixels across a 50 degree view).
+pub const MERGE_PLANE: f32 = 1e-3;
+
+/// What a camera sample sees: the input of [`ShadingPoints::build`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SampleSurface {
+    /// The hit, world units.
+    pub p: Vec3,
+    /// Unit shading normal, face-forwarded toward the viewer.
+    pub n: Vec3,
+    /// Unit direction toward the viewer (against the camera ray).
+    pub v: Vec3,
+    /// The triangle's unit geometric normal (either side).
+    pub ng: Vec3,
+    /// Distance along the camera ray, world units.
+    pub t: f32,
+    /// The object's index in the document; [`NO_POINT`] for a miss (then
+    /// the other fields are unspecified).
+    pub object: u32,
+    /// The material's index into [`Geometry::materials`].
+    pub material: u32,
+}
+
+impl SampleSurface {
+    /// A sample that sees no surface.
+    pub const MISS: SampleSurface = SampleSurface {
+        p: Vec3::ZERO,
+        n: Vec3::ZERO,
+        v: Vec3::ZERO,
+        ng: Vec3::ZERO,
+        t: f32::INFINITY,
+        object: NO_POINT,
+        material: 0,
+    };
+
+    /// Whether the sample sees a surface.
+    #[inline]
+    #[must_use]
+    pub fn is_hit(&self) -> bool {
+        self.object != NO_POINT
+    }
+}
+
+/// Consecutive points with one object and one material: `start..end`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Run {
+    /// First point.
+    pub start: u32,
+    /// One past the last point.
+    pub end: u32,
+    /// The object's index in the document.
+    pub object: u32,
+    /// The material's index into [`Geometry::materials`].
+    pub material: u32,
+}
+
+/// The shading points of a part of a tile (see the module doc for the
+/// layout). Reused from strip to strip: [`ShadingPoints::build`] clears it.
+#[derive(Clone, Debug, Default)]
+pub struct ShadingPoints {
+    len: usize,
+    x: Vec<f32>,
+    y: Vec<f32>,
+    z: Vec<f32>,
+    nx: Vec<f32>,
+    ny: Vec<f32>,
+    nz: Vec<f32>,
+    vx: Vec<f32>,
+    vy: Vec<f32>,
+    vz: Vec<f32>,
+    ng: Vec<Vec3>,
+    object: Vec<u32>,
+    material: Vec<u32>,
+    runs: Vec<Run>,
+    /// Scratch: (sort key, point before sorting).
+    order: Vec<(u64, u32)>,
+    /// Scratch: the points before sorting.
+    unsorted: Vec<SampleSurface>,
+}
+
+/// One point's light from one light, as [`ShadingPoints::light`] leaves
+/// it: the share of the color leaving the surface (linear RGB) and the
+/// ultraviolet arriving.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PointLight {
+    /// The light's share of the surface color, linear RGB, >= 0 for
+    /// non-negative inputs.
+    pub share: Vec3,
+    /// The ultraviolet channel arriving (0 where unlit).
+    pub ultraviolet: f32,
+}
+
+impl ShadingPoints {
+    /// The number of points.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there are none.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Point `i`'s position, world units.
+    #[must_use]
+    pub fn position(&self, i: usize) -> Vec3 {
+        Vec3::new(self.x[i], self.y[i], self.z[i])
+    }
+
+    /// Point `i`'s unit shading normal, face-forwarded toward the viewer.
+    #[must_use]
+    pub fn normal(&self, i: usize) -> Vec3 {
+        Vec3::new(self.nx[i], self.ny[i], self.nz[i])
+    }
+
+    /// Point `i`'s unit direction toward the viewer.
+    #[must_use]
+    pub fn view(&self, i: usize) -> Vec3 {
+        Vec3::new(self.vx[i], self.vy[i], self.vz[i])
+    }
+
+    /// Point `i`'s object (index in the document).
+    #[must_use]
+    pub fn object(&self, i: usize) -> u32 {
+        self.object[i]
+    }
+
+    /// Point `i`'s material (index into [`Geometry::materials`]).
+    #[must_use]
+    pub fn material(&self, i: usize) -> u32 {
+        self.material[i]
+    }
+
+    /// The runs of one object and material, in order, covering every point.
+    #[must_use]
+    pub fn runs(&self) -> &[Run] {
+        &self.runs
+    }
+
+    /// Builds the points of `surfaces` (every sample of a run of pixels,
+    /// `spp` per pixel, pixel by pixel) and writes each sample's point
+    /// index (or [`NO_POINT`]) to `point_of`.
+    ///
+    /// [`Shading::Sample`]: each hit is a point, exactly (its position,
+    /// normals and view direction unchanged).
+    ///
+    /// [`Shading::Pixel`]: within a pixel, a sample joins the first point
+    /// whose first sample has the same object and material, a shading
+    /// normal within [`MERGE_COS`] of its own, and a tangent plane its hit
+    /// lies on to within [`MERGE_PLANE`] of that sample's distance (one
+    /// smooth surface: the same triangle, or neighbours of one mesh; not
+    /// two layers of one object seen one behind the other, nor the two
+    /// sides of a crease); else it starts a point. A point of several
+    /// samples sits at their centroid weighted by `weights` (the pixel
+    /// filter's, per sample; the plain mean where they sum to 0), with the
+    /// weighted mean normal and view direction renormalized, and its first
+    /// sample's geometric normal. A point of one sample is that sample.
+    ///
+    /// # Panics
+    /// When `surfaces`, `weights` and `spp` disagree in length.
+    pub fn build(
+        &mut self,
+        shading: Shading,
+        spp: usize,
+        surfaces: &[SampleSurface],
+        weights: &[f32],
+        point_of: &mut Vec<u32>,
+    ) {
+        assert!(spp > 0 && surfaces.len() % spp == 0 && weights.len() == surfaces.len());
+        self.unsorted.clear();
+        point_of.clear();
+        point_of.resize(surfaces.len(), NO_POINT);
+        match shading {
+            Shading::Sample => {
+                for (s, surface) in surfaces.iter().enumerate() {
+                    if surface.is_hit() {
+                        point_of[s] = self.unsorted.len() as u32;
+                        self.unsorted.push(*surface);
+                    }
+                }
+            }
+            Shading::Pixel => {
+                // Per point of the pixel: its first sample, and the sums.
+                let mut groups: Vec<Group> = Vec::with_capacity(spp);
+                for (pixel, samples) in surfaces.chunks(spp).enumerate() {
+                    groups.clear();
+                    for (k, s) in samples.iter().enumerate() {
+                        if !s.is_hit() {
+                            continue;
+                        }
+                        let w = weights[pixel * spp + k];
+                        let joined = groups.iter().position(|g| g.accepts(s));
+                        let g = match joined {
+                            Some(g) => g,
+                            None => {
+                                groups.push(Group::new(*s));
+                                groups.len() - 1
+                            }
+                        };
+                        groups[g].add(s, w);
+                        point_of[pixel * spp + k] = g as u32;
+                    }
+                    let base = self.unsorted.len() as u32;
+                    for s in &mut point_of[pixel * spp..(pixel + 1) * spp] {
+                        if *s != NO_POINT {
+                            *s += base;
+                        }
+                    }
+                    self.unsorted.extend(groups.iter().map(Group::point));
+                }
+            }
+        }
+        self.sort(point_of);
+    }
+
+    /// Sorts the unsorted points by (object, material) into the arrays and
+    /// runs, and renumbers `point_of`.
+    fn sort(&mut self, point_of: &mut [u32]) {
+        let n = self.unsorted.len();
+        self.order.clear();
+        self.order
+            .extend(self.unsorted.iter().enumerate().map(|(i, s)| {
+                (
+                    (u64::from(s.object) << 32) | u64::from(s.material),
+                    i as u32,
+                )
+            }));
+        // Points arrive in runs of one key (a pixel's neighbours mostly see
+        // the same object): skip the sort when already in order.
+        if self.order.windows(2).any(|w| w[0].0 > w[1].0) {
+            self.order.sort_unstable();
+        }
+        self.len = n;
+        for v in [
+            &mut self.x,
+            &mut self.y,
+            &mut self.z,
+            &mut self.nx,
+            &mut self.ny,
+            &mut self.nz,
+            &mut self.vx,
+            &mut self.vy,
+            &mut self.vz,
+        ] {
+            v.clear();
+        }
+        self.ng.clear();
+        self.object.clear();
+        self.material.clear();
+        self.runs.clear();
+        // `rank[old] = new`, reusing `order`'s second field afterwards.
+        let mut rank = vec![0u32; n];
+        for (new, &(_, old)) in self.order.iter().enumerate() {
+            rank[old as usize] = new as u32;
+            let s = &self.unsorted[old as usize];
+            self.x.push(s.p.x);
+            self.y.push(s.p.y);
+            self.z.push(s.p.z);
+            self.nx.push(s.n.x);
+            self.ny.push(s.n.y);
+            self.nz.push(s.n.z);
+            self.vx.push(s.v.x);
+            self.vy.push(s.v.y);
+            self.vz.push(s.v.z);
+            self.ng.push(s.ng);
+            self.object.push(s.object);
+            self.material.push(s.material);
+            match self.runs.last_mut() {
+                Some(r) if r.object == s.object && r.material == s.material => r.end += 1,
+                _ => self.runs.push(Run {
+                    start: new as u32,
+                    end: new as u32 + 1,
+                    object: s.object,
+                    material: s.material,
+                }),
+            }
+        }
+        for p in point_of.iter_mut() {
+            if *p != NO_POINT {
+                *p = rank[*p as usize];
+            }
+        }
+        // Pad every array with copies of the last point (or zeros).
+        for v in [
+            &mut self.x,
+            &mut self.y,
+            &mut self.z,
+            &mut self.nx,
+            &mut self.ny,
+            &mut self.nz,
+            &mut self.vx,
+            &mut self.vy,
+            &mut self.vz,
+        ] {
+            let last = v.last().copied().unwrap_or(0.0);
+            v.resize(n + LANES, last);
+        }
+        let last = self.ng.last().copied().unwrap_or(Vec3::ZERO);
+        self.ng.resize(n + LANES, last);
+    }
+
+    /// The lights pass: for every light `l` of `lights` and every point
+    /// whose object `lit(object, l)` says it lights, the light arriving
+    /// ([`Light::illuminate_lanes_each`], with ray-traced shadows answered
+    /// by `occluder` for the point's surface) and the material's share
+    /// ([`Material::shade`]), into `out[l * len + point]`; every other
+    /// entry is zero. `out` is resized to `lights.len() * len`.
+    pub fn light(
+        &self,
+        lights: &[Light],
+        geometry: &Geometry,
+        occluder: &SceneOccluder<'_>,
+        lit: impl Fn(u32, usize) -> bool,
+        out: &mut Vec<PointLight>,
+    ) {
+        let n = self.len;
+        out.clear();
+        out.resize(lights.len() * n, PointLight::default());
+        if n == 0 {
+            return;
+        }
+        // Each point's occluder knows its surface (shadow rays start off
+        // it along its normal).
+        let occluders: Vec<SceneOccluder<'_>> =
+            self.ng.iter().map(|&ng| occluder.with_normal(ng)).collect();
+        let materials = geometry.materials();
+        for (l, light) in lights.iter().enumerate() {
+            if !light.enabled {
+                continue;
+            }
+            let out = &mut out[l * n..(l + 1) * n];
+            for run in &self.runs {
+                if !lit(run.object, l) {
+                    continue;
+                }
+                let material: &Material = &materials[run.material as usize];
+                for start in (run.start as usize..run.end as usize).step_by(LANES) {
+                    let count = (run.end as usize - start).min(LANES);
+                    let lanes = start..start + LANES;
+                    let p = PointLanes {
+                        x: lane(&self.x, start),
+                        y: lane(&self.y, start),
+                        z: lane(&self.z, start),
+                    };
+                    let occ: [&SceneOccluder<'_>; LANES] =
+                        std::array::from_fn(|i| &occluders[lanes.start + i]);
+                    let il = light.illuminate_lanes_each(&p, &occ);
+                    let mut lit = il.lit & ((1u32 << count) - 1);
+                    while lit != 0 {
+                        let i = lit.trailing_zeros() as usize;
+                        lit &= lit - 1;
+                        let Some(illumination) = il.get(i) else {
+                            continue;
+                        };
+                        let k = start + i;
+                        out[k] = PointLight {
+                            share: material.shade(
+                                light,
+                                &illumination,
+                                self.normal(k),
+                                self.view(k),
+                            ),
+                            ultraviolet: illumination.ultraviolet,
+                        };
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// [`LANES`] consecutive values from `start` (the arrays are padded).
+#[inline(always)]
+fn lane(v: &[f32], start: usize) -> [f32; LANES] {
+    v[start..start + LANES]
+        .try_into()
+        .expect("the arrays are padded by LANES")
+}
+
+/// A point of [`Shading::Pixel`] being gathered.
+struct Group {
+    first: SampleSurface,
+    count: u32,
+    weight: f32,
+    p: Vec3,
+    n: Vec3,
+    v: Vec3,
+    /// The plain sums, for weights that sum to 0.
+    plain: (Vec3, Vec3, Vec3),
+}
+
+impl Group {
+    fn new(first: SampleSurface) -> Self {
+        Self {
+            first,
+            count: 0,
+            weight: 0.0,
+            p: Vec3::ZERO,
+            n: Vec3::ZERO,
+            v: Vec3::ZERO,
+            plain: (Vec3::ZERO, Vec3::ZERO, Vec3::ZERO),
+        }
+    }
+
+    /// [`ShadingPoints::build`]'s rule.
+    fn accepts(&self, s: &SampleSurface) -> bool {
+        let f = &self.first;
+        s.object == f.object
+            && s.material == f.material
+            && s.n.dot(f.n) >= MERGE_COS
+            && f.ng.dot(s.p - f.p).abs() <= MERGE_PLANE * f.t
+    }
+
+    fn add(&mut self, s: &SampleSurface, w: f32) {
+        self.count += 1;
+        self.weight += w;
+        self.p += w * s.p;
+        self.n += w * s.n;
+        self.v += w * s.v;
+        self.plain.0 += s.p;
+        self.plain.1 += s.n;
+        self.plain.2 += s.v;
+    }
+
+    fn point(&self) -> SampleSurface {
+        if self.count == 1 {
+            return self.first;
+        }
+        let (p, n, v) = if self.weight > 0.0 {
+            (self.p / self.weight, self.n, self.v)
+        } else {
+            (self.plain.0 / self.count as f32, self.plain.1, self.plain.2)
+        };
+        SampleSurface {
+            p,
+            n: n.try_normalize().unwrap_or(self.first.n),
+            v: v.try_normalize().unwrap_or(self.first.v),
+            ..self.first
+        }
+    }
+}

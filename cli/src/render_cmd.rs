@@ -352,7 +352,7 @@ fn render_frame(
             format!(" (raster set-up {:.3} s)", r.visibility_setup.as_secs_f64())
         };
         eprintln!(
-            "{label}{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s{shadows}{setup} on {} threads, {:.2} M camera rays/s ({:.1} % through the BVH), writing {:.3} s, total {:.3} s -> {}",
+            "{label}{}x{}{crop}, {} spp, {} lights, {} triangles, BVH {:.1} ms, render {:.3} s{shadows}{setup} on {} threads, {:.2} M camera rays/s ({:.1} % through the BVH), {:.2} shading points per pixel, writing {:.3} s, total {:.3} s -> {}",
             frame.width,
             frame.height,
             r.spp,
@@ -363,6 +363,7 @@ fn render_frame(
             r.threads,
             r.rays_per_second() / 1e6,
             100.0 * r.bvh_camera_rays as f64 / r.camera_rays.max(1) as f64,
+            r.shading_points as f64 / frame.window.pixels().max(1) as f64,
             writing.as_secs_f64(),
             wall.elapsed().as_secs_f64(),
             output.display(),

@@ -123,10 +123,18 @@ pub struct ShadingPoints {
     object: Vec<u32>,
     material: Vec<u32>,
     runs: Vec<Run>,
-    /// Scratch: (sort key, point before sorting).
-    order: Vec<(u64, u32)>,
-    /// Scratch: the points before sorting.
-    unsorted: Vec<SampleSurface>,
+    /// Scratch: the merged points before sorting ([`Shading::Pixel`]).
+    merged: Vec<SampleSurface>,
+    /// Scratch: each unsorted point's source (index into the surfaces, or
+    /// into `merged`).
+    sources: Vec<u32>,
+    /// Scratch: each unsorted point's key (index into `keys`).
+    key_of: Vec<u32>,
+    /// Scratch: the distinct (object, material) keys, their counts, then
+    /// their first sorted position.
+    keys: Vec<(u64, u32)>,
+    /// Scratch: unsorted point -> sorted point.
+    rank: Vec<u32>,
 }
 
 /// One point's light from one light, as [`ShadingPoints::light`] leaves
@@ -220,17 +228,19 @@ impl ShadingPoints {
         point_of: &mut Vec<u32>,
     ) {
         assert!(spp > 0 && surfaces.len() % spp == 0 && weights.len() == surfaces.len());
-        self.unsorted.clear();
+        self.merged.clear();
+        self.sources.clear();
         point_of.clear();
         point_of.resize(surfaces.len(), NO_POINT);
         match shading {
             Shading::Sample => {
                 for (s, surface) in surfaces.iter().enumerate() {
                     if surface.is_hit() {
-                        point_of[s] = self.unsorted.len() as u32;
-                        self.unsorted.push(*surface);
+                        point_of[s] = self.sources.len() as u32;
+                        self.sources.push(s as u32);
                     }
                 }
+                self.sort(surfaces, point_of);
             }
             Shading::Pixel => {
                 // Per point of the pixel: its first sample, and the sums.
@@ -251,39 +261,64 @@ impl ShadingPoints {
                             }
                         };
                         groups[g].add(s, w);
-                        point_of[pixel * spp + k] = g as u32;
+                        point_of[pixel * spp + k] = (self.merged.len() + g) as u32;
                     }
-                    let base = self.unsorted.len() as u32;
-                    for s in &mut point_of[pixel * spp..(pixel + 1) * spp] {
-                        if *s != NO_POINT {
-                            *s += base;
-                        }
-                    }
-                    self.unsorted.extend(groups.iter().map(Group::point));
+                    self.merged.extend(groups.iter().map(Group::point));
                 }
+                self.sources.extend(0..self.merged.len() as u32);
+                let merged = std::mem::take(&mut self.merged);
+                self.sort(&merged, point_of);
+                self.merged = merged;
             }
         }
-        self.sort(point_of);
     }
 
-    /// Sorts the unsorted points by (object, material) into the arrays and
-    /// runs, and renumbers `point_of`.
-    fn sort(&mut self, point_of: &mut [u32]) {
-        let n = self.unsorted.len();
-        self.order.clear();
-        self.order
-            .extend(self.unsorted.iter().enumerate().map(|(i, s)| {
-                (
-                    (u64::from(s.object) << 32) | u64::from(s.material),
-                    i as u32,
-                )
-            }));
-        // Points arrive in runs of one key (a pixel's neighbours mostly see
-        // the same object): skip the sort when already in order.
-        if self.order.windows(2).any(|w| w[0].0 > w[1].0) {
-            self.order.sort_unstable();
+    /// Sorts the points (`src[sources[i]]` for unsorted point `i`) by
+    /// (object, material) into the arrays and runs — a counting sort over
+    /// the few distinct keys, stable — and renumbers `point_of`.
+    fn sort(&mut self, src: &[SampleSurface], point_of: &mut [u32]) {
+        let n = self.sources.len();
+        let key = |s: &SampleSurface| (u64::from(s.object) << 32) | u64::from(s.material);
+        // The distinct keys and their counts (consecutive points mostly
+        // share one: the last one found is tried first).
+        self.keys.clear();
+        self.key_of.clear();
+        let mut last = usize::MAX;
+        for &i in &self.sources {
+            let k = key(&src[i as usize]);
+            if last == usize::MAX || self.keys[last].0 != k {
+                last = match self.keys.iter().position(|&(x, _)| x == k) {
+                    Some(j) => j,
+                    None => {
+                        self.keys.push((k, 0));
+                        self.keys.len() - 1
+                    }
+                };
+            }
+            self.keys[last].1 += 1;
+            self.key_of.push(last as u32);
+        }
+        // Runs in key order; each key's count becomes its next position.
+        let mut by_key: Vec<u32> = (0..self.keys.len() as u32).collect();
+        by_key.sort_unstable_by_key(|&j| self.keys[j as usize].0);
+        self.runs.clear();
+        let mut start = 0u32;
+        for &j in &by_key {
+            let (k, count) = self.keys[j as usize];
+            self.runs.push(Run {
+                start,
+                end: start + count,
+                object: (k >> 32) as u32,
+                material: k as u32,
+            });
+            self.keys[j as usize].1 = start;
+            start += count;
         }
         self.len = n;
+        self.rank.clear();
+        self.rank.resize(n, 0);
+        // Every entry below `n` is written below, and the padding after:
+        // only the lengths need setting (no clearing).
         for v in [
             &mut self.x,
             &mut self.y,
@@ -295,61 +330,54 @@ impl ShadingPoints {
             &mut self.vy,
             &mut self.vz,
         ] {
-            v.clear();
+            v.resize(n + LANES, 0.0);
         }
-        self.ng.clear();
-        self.object.clear();
-        self.material.clear();
-        self.runs.clear();
-        // `rank[old] = new`, reusing `order`'s second field afterwards.
-        let mut rank = vec![0u32; n];
-        for (new, &(_, old)) in self.order.iter().enumerate() {
-            rank[old as usize] = new as u32;
-            let s = &self.unsorted[old as usize];
-            self.x.push(s.p.x);
-            self.y.push(s.p.y);
-            self.z.push(s.p.z);
-            self.nx.push(s.n.x);
-            self.ny.push(s.n.y);
-            self.nz.push(s.n.z);
-            self.vx.push(s.v.x);
-            self.vy.push(s.v.y);
-            self.vz.push(s.v.z);
-            self.ng.push(s.ng);
-            self.object.push(s.object);
-            self.material.push(s.material);
-            match self.runs.last_mut() {
-                Some(r) if r.object == s.object && r.material == s.material => r.end += 1,
-                _ => self.runs.push(Run {
-                    start: new as u32,
-                    end: new as u32 + 1,
-                    object: s.object,
-                    material: s.material,
-                }),
-            }
+        self.ng.resize(n + LANES, Vec3::ZERO);
+        self.object.resize(n, 0);
+        self.material.resize(n, 0);
+        for (old, (&i, &k)) in self.sources.iter().zip(&self.key_of).enumerate() {
+            let slot = &mut self.keys[k as usize].1;
+            let new = *slot as usize;
+            *slot += 1;
+            self.rank[old] = new as u32;
+            let s = &src[i as usize];
+            self.x[new] = s.p.x;
+            self.y[new] = s.p.y;
+            self.z[new] = s.p.z;
+            self.nx[new] = s.n.x;
+            self.ny[new] = s.n.y;
+            self.nz[new] = s.n.z;
+            self.vx[new] = s.v.x;
+            self.vy[new] = s.v.y;
+            self.vz[new] = s.v.z;
+            self.ng[new] = s.ng;
+            self.object[new] = s.object;
+            self.material[new] = s.material;
         }
         for p in point_of.iter_mut() {
             if *p != NO_POINT {
-                *p = rank[*p as usize];
+                *p = self.rank[*p as usize];
             }
         }
-        // Pad every array with copies of the last point (or zeros).
-        for v in [
-            &mut self.x,
-            &mut self.y,
-            &mut self.z,
-            &mut self.nx,
-            &mut self.ny,
-            &mut self.nz,
-            &mut self.vx,
-            &mut self.vy,
-            &mut self.vz,
-        ] {
-            let last = v.last().copied().unwrap_or(0.0);
-            v.resize(n + LANES, last);
+        // Pad every array with copies of the last point.
+        if n > 0 {
+            for v in [
+                &mut self.x,
+                &mut self.y,
+                &mut self.z,
+                &mut self.nx,
+                &mut self.ny,
+                &mut self.nz,
+                &mut self.vx,
+                &mut self.vy,
+                &mut self.vz,
+            ] {
+                let last = v[n - 1];
+                v[n..].fill(last);
+            }
+            let last = self.ng[n - 1];
+            self.ng[n..].fill(last);
         }
-        let last = self.ng.last().copied().unwrap_or(Vec3::ZERO);
-        self.ng.resize(n + LANES, last);
     }
 
     /// The lights pass: for every light `l` of `lights` and every point
@@ -490,5 +518,153 @@ impl Group {
             v: v.try_normalize().unwrap_or(self.first.v),
             ..self.first
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A hit on the plane y = 0 (normal +Y) at (x, 0, z), seen from 10
+    /// units away.
+    fn floor(x: f32, z: f32, object: u32, material: u32) -> SampleSurface {
+        SampleSurface {
+            p: Vec3::new(x, 0.0, z),
+            n: Vec3::Y,
+            v: Vec3::new(0.0, 1.0, 1.0).normalize(),
+            ng: Vec3::Y,
+            t: 10.0,
+            object,
+            material,
+        }
+    }
+
+    fn build(
+        shading: Shading,
+        spp: usize,
+        s: &[SampleSurface],
+        w: &[f32],
+    ) -> (ShadingPoints, Vec<u32>) {
+        let mut points = ShadingPoints::default();
+        let mut point_of = Vec::new();
+        points.build(shading, spp, s, w, &mut point_of);
+        (points, point_of)
+    }
+
+    #[test]
+    fn sample_mode_keeps_every_hit_exactly() {
+        let s = [
+            floor(0.1, 0.2, 1, 0),
+            SampleSurface::MISS,
+            floor(0.3, 0.4, 0, 2),
+            floor(0.5, 0.6, 1, 0),
+        ];
+        let (points, point_of) = build(Shading::Sample, 2, &s, &[1.0; 4]);
+        assert_eq!(points.len(), 3);
+        assert_eq!(point_of[1], NO_POINT);
+        for (k, &p) in point_of.iter().enumerate() {
+            if p != NO_POINT {
+                let p = p as usize;
+                assert_eq!(points.position(p), s[k].p);
+                assert_eq!(points.normal(p), s[k].n);
+                assert_eq!(points.view(p), s[k].v);
+                assert_eq!(
+                    (points.object(p), points.material(p)),
+                    (s[k].object, s[k].material)
+                );
+            }
+        }
+        // Sorted by object, then material, in runs covering every point.
+        assert_eq!(
+            points.runs(),
+            &[
+                Run {
+                    start: 0,
+                    end: 1,
+                    object: 0,
+                    material: 2
+                },
+                Run {
+                    start: 1,
+                    end: 3,
+                    object: 1,
+                    material: 0
+                },
+            ]
+        );
+        // Within a run, the samples' order is kept (a stable sort).
+        assert_eq!((point_of[0], point_of[3]), (1, 2));
+    }
+
+    #[test]
+    fn pixel_mode_merges_one_surface_at_the_weighted_centroid() {
+        // One pixel of 4 samples on one plane, weights 1, 2, 3, 4.
+        let s = [
+            floor(0.0, 0.0, 0, 0),
+            floor(1.0, 0.0, 0, 0),
+            floor(0.0, 1.0, 0, 0),
+            floor(1.0, 1.0, 0, 0),
+        ];
+        let w = [1.0, 2.0, 3.0, 4.0];
+        let (points, point_of) = build(Shading::Pixel, 4, &s, &w);
+        assert_eq!(points.len(), 1);
+        assert!(point_of.iter().all(|&p| p == 0));
+        // Centroid by hand: x = (2 + 4) / 10, z = (3 + 4) / 10.
+        let c = points.position(0);
+        assert!((c - Vec3::new(0.6, 0.0, 0.7)).length() < 1e-6, "{c}");
+        assert_eq!(points.normal(0), Vec3::Y);
+        // Weights summing to zero (a tent filter's corners): the plain mean.
+        let (points, _) = build(Shading::Pixel, 4, &s, &[0.0; 4]);
+        assert!((points.position(0) - Vec3::new(0.5, 0.0, 0.5)).length() < 1e-6);
+    }
+
+    #[test]
+    fn pixel_mode_keeps_surfaces_apart() {
+        let tilted = |deg: f32| SampleSurface {
+            n: Vec3::new(deg.to_radians().sin(), deg.to_radians().cos(), 0.0),
+            ..floor(0.5, 0.5, 0, 0)
+        };
+        let above = SampleSurface {
+            p: Vec3::new(0.5, 0.05, 0.5),
+            ..floor(0.5, 0.5, 0, 0)
+        };
+        for (other, apart, why) in [
+            (floor(0.5, 0.5, 1, 0), true, "another object"),
+            (floor(0.5, 0.5, 0, 1), true, "another material"),
+            (tilted(12.0), true, "a normal 12 degrees away"),
+            (tilted(5.0), false, "a normal 5 degrees away"),
+            // 0.05 off the plane at distance 10: 5e-3 > 1e-3 of it.
+            (above, true, "a layer above the plane"),
+            (SampleSurface::MISS, true, "a miss"),
+        ] {
+            let s = [floor(0.0, 0.0, 0, 0), other];
+            let (points, point_of) = build(Shading::Pixel, 2, &s, &[1.0, 1.0]);
+            let expected = if !other.is_hit() {
+                1
+            } else if apart {
+                2
+            } else {
+                1
+            };
+            assert_eq!(points.len(), expected, "{why}");
+            if other.is_hit() {
+                assert_eq!(point_of[0] != point_of[1], apart, "{why}");
+            } else {
+                assert_eq!(point_of[1], NO_POINT);
+            }
+        }
+        // Samples of different pixels never merge.
+        let s = [floor(0.0, 0.0, 0, 0), floor(0.0, 0.0, 0, 0)];
+        let (points, _) = build(Shading::Pixel, 1, &s, &[1.0, 1.0]);
+        assert_eq!(points.len(), 2);
+    }
+
+    #[test]
+    fn arrays_are_padded_for_whole_lanes() {
+        let s: Vec<SampleSurface> = (0..3).map(|i| floor(i as f32, 0.0, 0, 0)).collect();
+        let (points, _) = build(Shading::Sample, 1, &s, &[1.0; 3]);
+        // A chunk starting at the last point reads LANES values.
+        let x = lane(&points.x, 2);
+        assert!(x.iter().all(|&v| v == 2.0), "{x:?}");
     }
 }

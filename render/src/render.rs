@@ -58,6 +58,10 @@ pub struct RenderStats {
     /// proposed triangle the exact test rejected (samples within
     /// [`crate::visible::EDGE_SLACK`] of an edge).
     pub bvh_camera_rays: u64,
+    /// Shading points the lights ran over ([`crate::ShadingPoints`]): one
+    /// per hit sample with [`rig::Shading::Sample`], about one per surface
+    /// per pixel with [`rig::Shading::Pixel`].
+    pub shading_points: u64,
     /// Wall time from the first ray to the last pixel (the visibility
     /// set-up included).
     pub time: Duration,
@@ -127,6 +131,8 @@ struct Tile {
     window: Window,
     /// Camera rays of this tile that went through the BVH.
     bvh_rays: u64,
+    /// Shading points of this tile.
+    points: u64,
     beauty: Vec<[f32; 4]>,
     lights: Vec<Vec<Vec3>>,
     depth: Vec<f32>,
@@ -250,11 +256,14 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
         tiles
             .par_iter()
             .enumerate()
-            .map(|(i, t)| {
-                let tile = ctx.render_tile(i, *t);
-                bar.inc(1);
-                tile
-            })
+            .map_init(
+                || ctx.buffers(),
+                |buffers, (i, t)| {
+                    let tile = ctx.render_tile(i, *t, buffers);
+                    bar.inc(1);
+                    tile
+                },
+            )
             .collect()
     };
     let rendered = match &pool {
@@ -293,6 +302,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
             spp: settings.spp,
             camera_rays: n as u64 * u64::from(settings.spp),
             bvh_camera_rays: rendered.iter().map(|t| t.bvh_rays).sum(),
+            shading_points: rendered.iter().map(|t| t.points).sum(),
             time,
             visibility_setup,
             threads,
@@ -384,12 +394,25 @@ struct Buffers {
 }
 
 impl Context<'_> {
-    fn render_tile(&self, index: usize, window: Window) -> Tile {
+    /// A worker's buffers, reused from tile to tile.
+    fn buffers(&self) -> Buffers {
+        let nl = self.scene.lights().len();
+        Buffers {
+            shares: vec![Vec3::ZERO; nl],
+            sums: vec![Vec3::ZERO; nl],
+            ..Buffers::default()
+        }
+    }
+
+    // Out of line: profiles collect from it (`--toggle-collect`).
+    #[inline(never)]
+    fn render_tile(&self, index: usize, window: Window, buffers: &mut Buffers) -> Tile {
         let n = window.pixels();
         let nl = self.scene.lights().len();
         let mut tile = Tile {
             window,
             bvh_rays: 0,
+            points: 0,
             beauty: Vec::with_capacity(n),
             lights: vec![Vec::with_capacity(n); nl],
             depth: Vec::with_capacity(n),
@@ -397,11 +420,6 @@ impl Context<'_> {
             id: Vec::with_capacity(n),
             ultraviolet: Vec::with_capacity(n),
             fog: Vec::with_capacity(n),
-        };
-        let mut buffers = Buffers {
-            shares: vec![Vec3::ZERO; nl],
-            sums: vec![Vec3::ZERO; nl],
-            ..Buffers::default()
         };
         // The tile in strips of whole rows holding at most STRIP_SAMPLES
         // samples (the whole tile up to 64 spp), so that the per-sample
@@ -416,7 +434,7 @@ impl Context<'_> {
                 y1: (y0 + rows).min(window.y1),
                 ..window
             };
-            self.render_strip(index, strip, &mut buffers, &mut tile);
+            self.render_strip(index, strip, buffers, &mut tile);
         }
         tile
     }
@@ -467,6 +485,8 @@ impl Context<'_> {
         // 2. Shading points.
         b.points
             .build(self.shading, spp, &b.surfaces, &b.weights, &mut b.point_of);
+
+        tile.points += b.points.len() as u64;
 
         // 3. Lights, over the points.
         let scene = self.scene;

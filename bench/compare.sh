@@ -29,6 +29,7 @@ CLEAN_ONLY=${CLEAN_ONLY:-0}
 PEERS=${PEERS:-$(cd .. && pwd)/shared/peers}
 export PEERS_HOME=${PEERS_HOME:-$HOME/.cache/lightrig-peers}
 PY=$PEERS_HOME/venv/bin/python
+[ -f "$PEERS/scene.obj" ] || { echo "compare.sh: no peers scene at $PEERS/scene.obj (set PEERS to the shared peers directory)" >&2; exit 1; }
 OUT=bench/out; mkdir -p "$OUT"
 
 cargo build --release -p lightrig-cli >/dev/null
@@ -64,7 +65,9 @@ splice() {  # $1 = marker name, $2 = content file
     !skip { print }' "$DOC" > "$DOC.tmp" && mv "$DOC.tmp" "$DOC"
 }
 
-switches="$([ "$SKIP_CYCLES" = 1 ] && printf 'SKIP_CYCLES=1 ')$([ "$CLEAN_ONLY" = 1 ] && printf 'CLEAN_ONLY=1 ')"
+switches=""
+[ "$SKIP_CYCLES" = 1 ] && switches+="SKIP_CYCLES=1 "
+[ "$CLEAN_ONLY" = 1 ] && switches+="CLEAN_ONLY=1 "
 machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
 
 # ---------------------------------------------------------------------------
@@ -111,7 +114,7 @@ table=$(
     echo "| $1 | $2 | $3 | $4 | ${sc:--} | ${ll:--} | ${cy:--} | $(ratio "$4" "$sc") | $(ratio "$4" "$ll") | $(ratio "$4" "$cy") |"
   done
 )
-header="Run of \`${switches}bench/compare.sh $*\` on $(date -I), $machine: 1920x1080, render seconds, medians of $RUNS (ours: the summary line's render time; peers: their RESULT lines' median_render_s). A ratio below 1 means lightrig is faster. The \`shading\` column is lightrig's \`[render] shading\` (\`--shading\`): \`sample\` rows are the default settings, the \`pixel\` row is \`shading = \"pixel\"\` (one shading point per surface per pixel); the peers' figures on that row are their own at the same spp.$([ "$SKIP_CYCLES" = 1 ] && printf ' Cycles left out (SKIP_CYCLES=1).')"
+header="Run of \`${switches}bench/compare.sh $*\` on $(date -I), $machine: 1920x1080, render seconds, medians of $RUNS (ours: the summary line's render time; peers: their RESULT lines' median_render_s). A ratio below 1 means lightrig is faster. The \`shading\` column is lightrig's \`[render] shading\` (\`--shading\`): \`sample\` rows are the default settings, the \`pixel\` row is \`shading = \"pixel\"\` (one shading point per surface per pixel); the peers' figures on that row are their own at the same spp.$([ "$SKIP_CYCLES" = 1 ] && printf ' Cycles left out (SKIP_CYCLES=1).' || true)"
 report=$(printf '%s\n\n%s\n\nEmbree (embreex, single rays, 2 threads):\n\n```\n%s\n```\n' "$header" "$table" \
   "$(grep -F peer=embreex "$OUT/peers.txt" | grep -F 'threads=2 ' | sed 's/^RESULT //' || true)")
 echo "$report" | tee "$OUT/compare.txt"
@@ -178,7 +181,7 @@ if [ -x "$PY" ]; then
   summary_row() {  # $1 = name, $2 = series
     local spp t p note
     read -r spp t p note <<< "$(best "$2")"
-    echo "| $1 | $spp $note | $p | $t | $(awk -v a="$t" -v b="$mi_t" 'BEGIN { printf "%.3f", a / b }') |"
+    echo "| $1 | $spp${note:+ $note} | $p | $t | $(awk -v a="$t" -v b="$mi_t" 'BEGIN { printf "%.3f", a / b }') |"
   }
   target() { awk -v a="$1" -v b="$2" 'BEGIN { r = a / b; printf "%.3f (%s)", r, r <= 0.02 ? "met" : sprintf("missed by %.1fx", r / 0.02) }'; }
   {

@@ -135,6 +135,36 @@ pub struct ShadingPoints {
     keys: Vec<(u64, u32)>,
     /// Scratch: unsorted point -> sorted point.
     rank: Vec<u32>,
+    /// [`Shading::Pixel`]: each merged point's probes.
+    probes: Vec<Probe>,
+    /// [`Shading::Pixel`]: the samples of the merged points, by
+    /// [`Probe::members`].
+    members: Vec<u32>,
+}
+
+/// How many samples of a merged point are lit apart to check it
+/// ([`ShadingPoints::refine`]); a point of at most one more sample than
+/// this is not merged (each sample is its own point).
+pub const PROBES: usize = 2;
+
+/// The absolute part of [`ShadingPoints::refine`]'s tolerance, in the
+/// units of a share (a white `Kd = 1` surface facing a unit light: 1).
+pub const SPLIT_ABS: f32 = 1.0 / 256.0;
+
+/// The relative part of [`ShadingPoints::refine`]'s tolerance.
+pub const SPLIT_REL: f32 = 1.0 / 32.0;
+
+/// A merged point of [`Shading::Pixel`] and the samples that check it.
+#[derive(Clone, Copy, Debug)]
+struct Probe {
+    /// The merged point.
+    merged: u32,
+    /// Its samples: `members[start..end]`.
+    members: (u32, u32),
+    /// The probes' points ([`NO_POINT`] where there are fewer).
+    probes: [u32; PROBES],
+    /// The probes' samples ([`NO_POINT`] where there are fewer).
+    samples: [u32; PROBES],
 }
 
 /// One point's light from one light, as [`ShadingPoints::light`] leaves
@@ -154,6 +184,13 @@ impl ShadingPoints {
     #[must_use]
     pub fn len(&self) -> usize {
         self.len
+    }
+
+    /// Leaves no points (as a build of no samples would).
+    pub fn clear(&mut self) {
+        self.len = 0;
+        self.runs.clear();
+        self.probes.clear();
     }
 
     /// Whether there are none.
@@ -225,6 +262,7 @@ impl ShadingPoints {
         spp: usize,
         surfaces: &[SampleSurface],
         weights: &[f32],
+        offsets: &[(f32, f32)],
         point_of: &mut Vec<u32>,
     ) {
         assert!(spp > 0 && surfaces.len() % spp == 0 && weights.len() == surfaces.len());
@@ -245,13 +283,17 @@ impl ShadingPoints {
             Shading::Pixel => {
                 // Per point of the pixel: its first sample, and the sums.
                 let mut groups: Vec<Group> = Vec::with_capacity(spp);
+                let mut group_of = vec![0u32; spp];
+                self.probes.clear();
+                self.members.clear();
                 for (pixel, samples) in surfaces.chunks(spp).enumerate() {
                     groups.clear();
+                    let first = pixel * spp;
                     for (k, s) in samples.iter().enumerate() {
                         if !s.is_hit() {
                             continue;
                         }
-                        let w = weights[pixel * spp + k];
+                        let w = weights[first + k];
                         let joined = groups.iter().position(|g| g.accepts(s));
                         let g = match joined {
                             Some(g) => g,
@@ -260,16 +302,122 @@ impl ShadingPoints {
                                 groups.len() - 1
                             }
                         };
-                        groups[g].add(s, w);
-                        point_of[pixel * spp + k] = (self.merged.len() + g) as u32;
+                        groups[g].add(s, w, offsets[first + k], k as u32);
+                        group_of[k] = g as u32;
                     }
-                    self.merged.extend(groups.iter().map(Group::point));
+                    // Small groups: each sample its own point. Larger
+                    // ones: the merged point, and its probes as points of
+                    // their own, to be compared after the lights.
+                    let mut index = vec![NO_POINT; groups.len()];
+                    for (g, group) in groups.iter().enumerate() {
+                        if group.count as usize > PROBES + 1 {
+                            index[g] = self.merged.len() as u32;
+                            self.merged.push(group.point());
+                            let start = self.members.len() as u32;
+                            self.members.extend(
+                                (0..samples.len())
+                                    .filter(|&k| samples[k].is_hit() && group_of[k] as usize == g)
+                                    .map(|k| (first + k) as u32),
+                            );
+                            let mut probe = Probe {
+                                merged: index[g],
+                                members: (start, self.members.len() as u32),
+                                probes: [NO_POINT; PROBES],
+                                samples: [NO_POINT; PROBES],
+                            };
+                            for (j, k) in group.probe_samples().enumerate() {
+                                let k = k as usize;
+                                probe.samples[j] = (first + k) as u32;
+                                probe.probes[j] = self.merged.len() as u32;
+                                self.merged.push(samples[k]);
+                            }
+                            self.probes.push(probe);
+                        }
+                    }
+                    for (k, s) in samples.iter().enumerate() {
+                        if !s.is_hit() {
+                            continue;
+                        }
+                        let g = group_of[k] as usize;
+                        point_of[first + k] = if index[g] == NO_POINT {
+                            self.merged.push(*s);
+                            self.merged.len() as u32 - 1
+                        } else {
+                            index[g]
+                        };
+                    }
                 }
                 self.sources.extend(0..self.merged.len() as u32);
                 let merged = std::mem::take(&mut self.merged);
                 self.sort(&merged, point_of);
                 self.merged = merged;
+                for probe in &mut self.probes {
+                    probe.merged = self.rank[probe.merged as usize];
+                    for p in &mut probe.probes {
+                        if *p != NO_POINT {
+                            *p = self.rank[*p as usize];
+                        }
+                    }
+                }
             }
+        }
+    }
+
+    /// The second half of [`Shading::Pixel`], after the lights pass
+    /// (`lit`, [`ShadingPoints::light`]'s output for `lights` lights):
+    /// every merged point whose light differs from that of one of its
+    /// probes (the samples of the point nearest the four corners of the
+    /// pixel's footprint) by more than [`SPLIT_ABS`] + [`SPLIT_REL`] of
+    /// the larger, in any channel of any light's share or ultraviolet — a
+    /// light's hard edge, a shadow's or a texture's, a tight highlight
+    /// crosses the pixel — is split: its probes keep their own points, and
+    /// its other samples become points of their own in `refined`
+    /// (numbered from `self.len()` on in `point_of`), to be lit in turn.
+    /// The samples of the other merged points keep the merged point.
+    pub fn refine(
+        &self,
+        lights: usize,
+        lit: &[PointLight],
+        surfaces: &[SampleSurface],
+        point_of: &mut [u32],
+        refined: &mut ShadingPoints,
+    ) {
+        let n = self.len;
+        let differs = |a: &PointLight, b: &PointLight| {
+            let close =
+                |x: f32, y: f32| (x - y).abs() <= SPLIT_ABS + SPLIT_REL * x.abs().max(y.abs());
+            !(close(a.share.x, b.share.x)
+                && close(a.share.y, b.share.y)
+                && close(a.share.z, b.share.z)
+                && close(a.ultraviolet, b.ultraviolet))
+        };
+        let mut split: Vec<SampleSurface> = Vec::new();
+        let mut split_samples: Vec<u32> = Vec::new();
+        for probe in &self.probes {
+            let m = probe.merged as usize;
+            let split_it =
+                probe.probes.iter().filter(|&&p| p != NO_POINT).any(|&p| {
+                    (0..lights).any(|l| differs(&lit[l * n + m], &lit[l * n + p as usize]))
+                });
+            if !split_it {
+                continue;
+            }
+            let (start, end) = probe.members;
+            for &sample in &self.members[start as usize..end as usize] {
+                match probe.samples.iter().position(|&s| s == sample) {
+                    Some(j) => point_of[sample as usize] = probe.probes[j],
+                    None => {
+                        split.push(surfaces[sample as usize]);
+                        split_samples.push(sample);
+                    }
+                }
+            }
+        }
+        let ones = vec![1.0; split.len()];
+        let mut split_point_of = Vec::new();
+        refined.build(Shading::Sample, 1, &split, &ones, &[], &mut split_point_of);
+        for (&sample, &p) in split_samples.iter().zip(&split_point_of) {
+            point_of[sample as usize] = n as u32 + p;
         }
     }
 
@@ -461,6 +609,10 @@ fn lane(v: &[f32], start: usize) -> [f32; LANES] {
 /// A point of [`Shading::Pixel`] being gathered.
 struct Group {
     first: SampleSurface,
+    /// The samples nearest the footprint's corners (lowest and highest
+    /// dx + dy, lowest and highest dx − dy, from the pixel's first
+    /// sample), with their keys.
+    corners: [(f32, u32); PROBES],
     count: u32,
     weight: f32,
     p: Vec3,
@@ -474,6 +626,14 @@ impl Group {
     fn new(first: SampleSurface) -> Self {
         Self {
             first,
+            corners: std::array::from_fn(|j| {
+                let start = if j % 2 == 0 {
+                    f32::INFINITY
+                } else {
+                    f32::NEG_INFINITY
+                };
+                (start, NO_POINT)
+            }),
             count: 0,
             weight: 0.0,
             p: Vec3::ZERO,
@@ -481,6 +641,15 @@ impl Group {
             v: Vec3::ZERO,
             plain: (Vec3::ZERO, Vec3::ZERO, Vec3::ZERO),
         }
+    }
+
+    /// The distinct samples nearest the corners, in order.
+    fn probe_samples(&self) -> impl Iterator<Item = u32> + '_ {
+        self.corners
+            .iter()
+            .enumerate()
+            .filter(|&(j, &(_, k))| k != NO_POINT && !self.corners[..j].iter().any(|c| c.1 == k))
+            .map(|(_, &(_, k))| k)
     }
 
     /// [`ShadingPoints::build`]'s rule.
@@ -492,7 +661,15 @@ impl Group {
             && f.ng.dot(s.p - f.p).abs() <= MERGE_PLANE * f.t
     }
 
-    fn add(&mut self, s: &SampleSurface, w: f32) {
+    fn add(&mut self, s: &SampleSurface, w: f32, (dx, dy): (f32, f32), k: u32) {
+        // Corner j: the lowest (even j) or highest (odd j) of dx + dy
+        // (j < 2) or dx − dy.
+        for (j, c) in self.corners.iter_mut().enumerate() {
+            let key = if j < 2 { dx + dy } else { dx - dy };
+            if (j % 2 == 0 && key < c.0) || (j % 2 == 1 && key > c.0) {
+                *c = (key, k);
+            }
+        }
         self.count += 1;
         self.weight += w;
         self.p += w * s.p;
@@ -547,7 +724,8 @@ mod tests {
     ) -> (ShadingPoints, Vec<u32>) {
         let mut points = ShadingPoints::default();
         let mut point_of = Vec::new();
-        points.build(shading, spp, s, w, &mut point_of);
+        let offsets = vec![(0.0, 0.0); s.len()];
+        points.build(shading, spp, s, w, &offsets, &mut point_of);
         (points, point_of)
     }
 

@@ -387,6 +387,10 @@ struct Buffers {
     points: ShadingPoints,
     /// Each point's light per light (light-major).
     lit: Vec<PointLight>,
+    /// Pixel shading: the samples of merged points that split.
+    refined: ShadingPoints,
+    /// Their light per light.
+    lit_refined: Vec<PointLight>,
     /// One sample's share per light.
     shares: Vec<Vec3>,
     /// One pixel's sums per light.
@@ -483,21 +487,38 @@ impl Context<'_> {
         });
 
         // 2. Shading points.
-        b.points
-            .build(self.shading, spp, &b.surfaces, &b.weights, &mut b.point_of);
+        b.points.build(
+            self.shading,
+            spp,
+            &b.surfaces,
+            &b.weights,
+            &b.offsets,
+            &mut b.point_of,
+        );
 
         tile.points += b.points.len() as u64;
 
         // 3. Lights, over the points.
         let scene = self.scene;
         let occ = SceneOccluder::new(scene, scene.shadows());
-        b.points.light(
-            scene.lights(),
-            geometry,
-            &occ,
-            |object, l| self.lit_by[object as usize][l],
-            &mut b.lit,
-        );
+        let lit = |object: u32, l: usize| self.lit_by[object as usize][l];
+        b.points
+            .light(scene.lights(), geometry, &occ, lit, &mut b.lit);
+        // Pixel shading: merged points whose light varies across the pixel
+        // split into their samples, lit in turn.
+        b.refined.clear();
+        if self.shading == Shading::Pixel {
+            b.points.refine(
+                scene.lights().len(),
+                &b.lit,
+                &b.surfaces,
+                &mut b.point_of,
+                &mut b.refined,
+            );
+            b.refined
+                .light(scene.lights(), geometry, &occ, lit, &mut b.lit_refined);
+            tile.points += b.refined.len() as u64;
+        }
 
         // 4. Resolve, pixel by pixel.
         let mut k = 0;
@@ -613,8 +634,14 @@ impl Context<'_> {
                 shares.fill(Vec3::ZERO);
             } else {
                 let p = point as usize;
+                // Points from `np` on are refined ones.
+                let (lit, n, p) = if p < np {
+                    (&b.lit, np, p)
+                } else {
+                    (&b.lit_refined, b.refined.len(), p - np)
+                };
                 for (l, share) in shares.iter_mut().enumerate() {
-                    let lit = &b.lit[l * np + p];
+                    let lit = &lit[l * n + p];
                     *share = lit.share;
                     sample_uv += lit.ultraviolet;
                 }

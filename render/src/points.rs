@@ -9,8 +9,9 @@
 //! 2. **shading points** ([`ShadingPoints::build`]): each sample that hits
 //!    a surface becomes a shading point ([`Shading::Sample`]), or the
 //!    samples of a pixel that see one surface merge into one
-//!    ([`Shading::Pixel`], the rule in [`ShadingPoints::build`]); every
-//!    sample keeps the index of its point;
+//!    ([`Shading::Pixel`], the rule in [`ShadingPoints::build`], checked
+//!    after the lights by two probe samples, [`ShadingPoints::refine`]);
+//!    every sample keeps the index of its point;
 //! 3. **lights** ([`ShadingPoints::light`]): each light over all the points
 //!    that its selection lets it light, [`lightrig::LANES`] points at a time
 //!    through [`Light::illuminate_lanes_each`] (the light's compiled stages
@@ -242,17 +243,23 @@ impl ShadingPoints {
     /// [`Shading::Sample`]: each hit is a point, exactly (its position,
     /// normals and view direction unchanged).
     ///
-    /// [`Shading::Pixel`]: within a pixel, a sample joins the first point
+    /// [`Shading::Pixel`]: within a pixel, a sample joins the first group
     /// whose first sample has the same object and material, a shading
     /// normal within [`MERGE_COS`] of its own, and a tangent plane its hit
     /// lies on to within [`MERGE_PLANE`] of that sample's distance (one
     /// smooth surface: the same triangle, or neighbours of one mesh; not
     /// two layers of one object seen one behind the other, nor the two
-    /// sides of a crease); else it starts a point. A point of several
-    /// samples sits at their centroid weighted by `weights` (the pixel
-    /// filter's, per sample; the plain mean where they sum to 0), with the
-    /// weighted mean normal and view direction renormalized, and its first
-    /// sample's geometric normal. A point of one sample is that sample.
+    /// sides of a crease); else it starts a group. A group of at most
+    /// [`PROBES`] + 1 samples gives each sample its own point. A larger one
+    /// gives one merged point at its samples' centroid weighted by
+    /// `weights` (the pixel filter's, per sample; the plain mean where they
+    /// sum to 0), with the weighted mean normal and view direction
+    /// renormalized and its first sample's geometric normal, plus a point
+    /// for each of its [`PROBES`] probe samples (those nearest opposite
+    /// corners of its footprint, by `offsets`, each sample's offset from
+    /// its pixel's centre), which [`ShadingPoints::refine`] compares with
+    /// the merged point once the lights have run. `offsets` is read only
+    /// in this mode.
     ///
     /// # Panics
     /// When `surfaces`, `weights` and `spp` disagree in length.

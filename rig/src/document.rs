@@ -98,9 +98,11 @@ pub enum Shading {
     /// The samples of a pixel that see one surface (same object and
     /// material, normals within a few degrees, on one tangent plane) merge
     /// into one shading point at their weighted centroid: RenderMan's
-    /// shading rate 1. Anti-aliasing of edges and silhouettes is kept (each
-    /// sample still resolves through the filter); what is lost is detail of
-    /// the light finer than a pixel.
+    /// shading rate 1. Two of its samples, at opposite corners of the
+    /// pixel, are shaded too, and where their light differs from the
+    /// merged point's every sample of it is shaded. Anti-aliasing of edges
+    /// and silhouettes is kept (each sample still resolves through the
+    /// filter).
     Pixel,
 }
 

@@ -291,6 +291,7 @@ impl ShadingPoints {
                 // Per point of the pixel: its first sample, and the sums.
                 let mut groups: Vec<Group> = Vec::with_capacity(spp);
                 let mut group_of = vec![0u32; spp];
+                let mut index: Vec<u32> = Vec::with_capacity(spp);
                 self.probes.clear();
                 self.members.clear();
                 for (pixel, samples) in surfaces.chunks(spp).enumerate() {
@@ -315,7 +316,8 @@ impl ShadingPoints {
                     // Small groups: each sample its own point. Larger
                     // ones: the merged point, and its probes as points of
                     // their own, to be compared after the lights.
-                    let mut index = vec![NO_POINT; groups.len()];
+                    index.clear();
+                    index.resize(groups.len(), NO_POINT);
                     for (g, group) in groups.iter().enumerate() {
                         if group.count as usize > PROBES + 1 {
                             index[g] = self.merged.len() as u32;

@@ -3,14 +3,19 @@
 //! bumpy occluder, over 4096 pre-made points from a fixed-seed xorshift
 //! generator (spread through the frustum, in front of, on and behind the
 //! occluder, so the mix of lit, dark and penumbra lookups is the same every
-//! run). Each measured iteration is one lookup.
+//! run). Each measured iteration of `visibility_1024` is one lookup; each
+//! of `all_4096` is all 4096 points, one at a time
+//! ([`DepthMap::visibility_clamped`]) or 8 at a time
+//! ([`DepthMap::visibility_lanes`], `_lanes`), with the filter of the peer
+//! scene's key light (`peers_key`: a footprint half a texel wide, 4 taps,
+//! the constant and the default slope-scaled bias) and others.
 //!
 //! `cargo bench -p shadowmap -- --warm-up-time 1 --measurement-time 2`
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use glam::{Vec2, Vec3};
 use projector::{Frame, Projection};
-use shadowmap::{DepthMap, ShadowFilter};
+use shadowmap::{DepthMap, ShadowFilter, LANES};
 use std::hint::black_box;
 
 /// How many points each benchmark cycles through (a power of two).
@@ -80,6 +85,76 @@ fn lookups(c: &mut Criterion) {
         });
     }
     group.finish();
+
+    let lanes: Vec<[[f32; LANES]; 3]> = points
+        .chunks(LANES)
+        .map(|c| {
+            let axis = |a: fn(&Vec3) -> f32| std::array::from_fn(|i| a(&c[i]));
+            [axis(|p| p.x), axis(|p| p.y), axis(|p| p.z)]
+        })
+        .collect();
+    let mut group = c.benchmark_group("all_4096");
+    group.throughput(criterion::Throughput::Elements(N as u64));
+    for (name, filter) in [
+        (
+            "peers_key",
+            ShadowFilter {
+                blur: 0.0005,
+                samples: 4,
+                bias: 0.01,
+                ..ShadowFilter::default()
+            },
+        ),
+        (
+            "1_sample",
+            ShadowFilter {
+                blur: 0.0,
+                samples: 1,
+                bias: 0.01,
+                slope_bias: 0.0,
+            },
+        ),
+        (
+            "16_samples",
+            ShadowFilter {
+                blur: 0.004,
+                samples: 16,
+                bias: 1e-3,
+                ..ShadowFilter::default()
+            },
+        ),
+    ] {
+        let filter = filter.clamped();
+        group.bench_function(name, |b| {
+            b.iter(|| black_box(run(&map, &points, &filter)));
+        });
+        group.bench_function(format!("{name}_lanes"), |b| {
+            b.iter(|| black_box(run_lanes(&map, &lanes, &filter)));
+        });
+    }
+    group.finish();
+}
+
+/// Every point looked up one at a time. Out of line, so that a profiler
+/// (`valgrind --tool=callgrind`) can count its instructions per call and
+/// so per lookup.
+#[inline(never)]
+fn run(map: &DepthMap, points: &[Vec3], filter: &ShadowFilter) -> f32 {
+    points
+        .iter()
+        .map(|&p| map.visibility_clamped(black_box(p), filter))
+        .sum()
+}
+
+/// [`run`] 8 points at a time, from the same points laid out in lanes.
+#[inline(never)]
+fn run_lanes(map: &DepthMap, lanes: &[[[f32; LANES]; 3]], filter: &ShadowFilter) -> f32 {
+    let mut sum = 0.0;
+    for [x, y, z] in lanes {
+        let v = map.visibility_lanes(black_box(x), y, z, u32::MAX, filter);
+        sum += v.iter().sum::<f32>();
+    }
+    sum
 }
 
 criterion_group!(benches, lookups);

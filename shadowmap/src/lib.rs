@@ -12,6 +12,8 @@
 //! looking up the same map, and shadow selection is only which objects the
 //! renderer puts into it. [`shadow_factor`] turns visibility into light,
 //! with translucent (density below 1) and colored shadows.
+//! [`DepthMap::visibility_lanes`] and [`shadow_factor_lanes`] do the same
+//! for [`LANES`] points at once in SIMD lanes, bit for bit.
 //!
 //! The crate knows nothing of scenes or tracers: a renderer builds a
 //! [`DepthMap`] by tracing [`DepthMap::pixel_ray`]s however it likes (in
@@ -61,6 +63,7 @@
 mod error;
 mod factor;
 mod file;
+mod lanes;
 mod limits;
 mod lookup;
 mod map;
@@ -68,6 +71,7 @@ mod map;
 pub use error::{Error, ErrorKind};
 pub use factor::shadow_factor;
 pub use file::{ATTR_HALF_SIZE, ATTR_PROJECTION, ATTR_SHEAR, ATTR_WORLD_FROM_FRAME, CHANNEL};
+pub use lanes::{shadow_factor_lanes, LANES};
 pub use limits::MAX_SIZE;
 pub use lookup::{ShadowFilter, MAX_SAMPLES};
 pub use map::{depth_from_hit, DepthMap};

@@ -132,7 +132,7 @@ static PATTERNS: OnceLock<Vec<Vec2>> = OnceLock::new();
 /// one tap, the mean offset is exactly 0, a single tap is the centre, and
 /// for `n` a power of two this is the Hammersley set itself, with one tap
 /// in every elementary box of area `1 / n`.
-fn taps(n: u32) -> &'static [Vec2] {
+pub(crate) fn taps(n: u32) -> &'static [Vec2] {
     let all = PATTERNS.get_or_init(|| {
         let mut all = Vec::with_capacity((MAX_SAMPLES * (MAX_SAMPLES + 1) / 2) as usize);
         for n in 1..=MAX_SAMPLES {
@@ -215,9 +215,11 @@ impl DepthMap {
         }
         let z = local.z - bias;
         // With a texel of slack around the footprint's reach, every tap's
-        // 4 texels are inside the map: no edge tests.
+        // 4 texels are inside the map: no edge tests. (The reach is `half`
+        // for a clamped filter; an unclamped negative blur reaches as far.)
+        let reach = half.abs();
         let inside =
-            u - half >= 1.0 && u + half <= w - 2.0 && v - half >= 1.0 && v + half <= h - 2.0;
+            u - reach >= 1.0 && u + reach <= w - 2.0 && v - reach >= 1.0 && v + reach <= h - 2.0;
         if half == 0.0 || f.samples == 1 {
             let t = if inside {
                 self.tap_inside(u, v, z)

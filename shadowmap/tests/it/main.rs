@@ -4,5 +4,6 @@ mod bias;
 mod continuity;
 mod factor;
 mod files;
+mod lanes;
 mod support;
 mod visibility;

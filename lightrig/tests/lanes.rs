@@ -1,16 +1,17 @@
 //! `Light::illuminate_many` (8 points per step, SIMD-friendly) against
 //! `Light::illuminate_with` (one point): the same bits for every point, for
-//! lights using every stage it has a lane form for and those it runs per
-//! lane, with points inside, on the edges, behind the apex, at the apex
-//! and not finite.
+//! lights using every stage it has a lane form for (shadow maps among
+//! them) and those it runs per lane, with points inside, on the edges,
+//! behind the apex, at the apex and not finite.
 
 mod common;
 
 use glam::{Vec2, Vec3};
 use lightrig::{
-    BlockerDesc, BlockerParams, BlockerSource, Channel, CutParams, Illumination, ImageCache, Light,
-    LightDesc, LightParams, NoiseMode, Occluder, PointLanes, Resources, ShadowMethod, ShadowTarget,
-    ShapeParams, SideEdges, TextureDesc, TextureKind, LANES,
+    BlockerDesc, BlockerParams, BlockerSource, Channel, CutParams, FrameDesc, Illumination,
+    ImageCache, Light, LightDesc, LightParams, NoiseMode, Occluder, Placement, PointLanes,
+    Projection, Resources, ShadowDesc, ShadowMethod, ShadowTarget, ShapeParams, SideEdges,
+    TextureDesc, TextureKind, LANES,
 };
 use proptest::prelude::*;
 use shadowmap::DepthMap;
@@ -51,10 +52,27 @@ fn span(lo: f32, hi: f32) -> impl Strategy<Value = f32> {
     (0u32..=STEPS).prop_map(move |i| lo + (hi - lo) * (i as f32 / STEPS as f32))
 }
 
+/// The two cards lights may name: one in the light's own rays, one
+/// cheated along a direction of its own.
+fn cards() -> [BlockerDesc; 2] {
+    [
+        card("card", BlockerSource::Light),
+        card(
+            "cheated",
+            BlockerSource::Direction(Vec3::new(0.3, -1.0, 0.1)),
+        ),
+    ]
+}
+
 /// A light of any shape (none, a pyramid of roundness 0, 1 or between,
 /// sheared or truncated), with or without cutoff, falloff, beam, a blocker,
 /// color and ultraviolet, radial or parallel, on or off.
 fn any_light() -> impl Strategy<Value = Light> {
+    any_desc().prop_map(|d| Light::compile(&d, &cards()).unwrap())
+}
+
+/// [`any_light`]'s description, naming blockers of [`cards`].
+fn any_desc() -> impl Strategy<Value = LightDesc> {
     (
         (
             0u8..5,
@@ -119,16 +137,160 @@ fn any_light() -> impl Strategy<Value = Light> {
                     1 => vec!["card".to_string()],
                     _ => vec!["card".to_string(), "cheated".to_string()],
                 };
-                let cards = [
-                    card("card", BlockerSource::Light),
-                    card(
-                        "cheated",
-                        BlockerSource::Direction(Vec3::new(0.3, -1.0, 0.1)),
-                    ),
-                ];
-                Light::compile(&desc(params, enabled, blockers), &cards).unwrap()
+                desc(params, enabled, blockers)
             },
         )
+}
+
+/// A shadow-map filter within its documented ranges: often sharp (blur 0,
+/// or one sample) or a few texels wide, sometimes wide; with or without
+/// either bias.
+fn any_filter() -> impl Strategy<Value = (f32, u32, f32, f32)> {
+    (
+        prop_oneof![2 => Just(0.0f32), 4 => span(0.0, 0.08), 1 => span(0.0, 1.0)],
+        prop_oneof![Just(1u32), Just(4u32), Just(16u32), 1u32..=256],
+        prop_oneof![Just(0.0f32), Just(0.01f32), span(0.0, 0.5)],
+        prop_oneof![Just(0.0f32), Just(1.5f32), span(0.0, 3.0)],
+    )
+}
+
+/// One of a light's shadows: a map seen from the light's own window, a
+/// map from a cheated perspective or parallel camera, or ray-traced (the
+/// last answered by [`Slab`]).
+#[derive(Clone, Debug)]
+enum ShadowKind {
+    Map {
+        camera: Option<FrameDesc>,
+        filter: (f32, u32, f32, f32),
+        size: (u32, u32),
+        seed: u32,
+    },
+    Traced,
+}
+
+fn any_shadow() -> impl Strategy<Value = ShadowKind> {
+    let camera = prop_oneof![
+        2 => Just(None),
+        1 => (prop::bool::ANY, span(-1.0, 1.0), span(0.2, 2.0), span(-0.3, 0.3)).prop_map(
+            |(parallel, x, half, shear)| Some(FrameDesc {
+                placement: Placement::LookAt {
+                    from: Vec3::new(x, 6.0, 0.5),
+                    to: Vec3::new(0.0, 0.0, x * 0.5),
+                    up: Vec3::Z,
+                },
+                projection: if parallel {
+                    Projection::Parallel
+                } else {
+                    Projection::Perspective
+                },
+                half_size: Some(if parallel {
+                    Vec2::new(3.0 * half, 2.5 * half)
+                } else {
+                    Vec2::new(half, 0.8 * half)
+                }),
+                shear: Vec2::new(shear, -0.5 * shear),
+            })
+        ),
+    ];
+    prop_oneof![
+        4 => (camera, any_filter(), (1u32..48, 1u32..48), any::<u32>()).prop_map(
+            |(camera, filter, size, seed)| ShadowKind::Map { camera, filter, size, seed }
+        ),
+        1 => Just(ShadowKind::Traced),
+    ]
+}
+
+/// The depths of a `w × h` map from `seed`: mostly an occluder 1 to 9
+/// frame units away (the points lie 0 to 10 units from the light and its
+/// cameras), some texels seeing nothing, some a flat step.
+fn depths(w: u32, h: u32, seed: u32) -> Vec<f32> {
+    (0..w * h)
+        .map(|i| {
+            let mut s = i.wrapping_mul(0x9E37_79B9) ^ seed;
+            s ^= s >> 15;
+            s = s.wrapping_mul(0x85EB_CA6B);
+            s ^= s >> 13;
+            let r = (s >> 8) as f32 / (1u32 << 24) as f32;
+            if r < 0.15 {
+                f32::INFINITY
+            } else if r < 0.3 {
+                4.0
+            } else {
+                1.0 + 8.0 * r
+            }
+        })
+        .collect()
+}
+
+/// [`any_desc`] with one or two shadows of [`any_shadow`] (their maps
+/// built over each shadow's camera), of random density and color.
+fn any_shadowed_light() -> impl Strategy<Value = Light> {
+    (
+        any_desc(),
+        prop::collection::vec(
+            (
+                any_shadow(),
+                span(0.0, 1.0),
+                (span(0.0, 1.0), span(0.0, 1.0)),
+            ),
+            1..3,
+        ),
+    )
+        .prop_map(|(mut d, kinds)| {
+            let mut shadows = Vec::new();
+            let mut maps = Vec::new();
+            let window = lightrig::window_frame(&d).unwrap();
+            for (i, (kind, density, (g, b))) in kinds.into_iter().enumerate() {
+                let name = format!("shadow{i}");
+                let color = Vec3::new(0.0, g, b);
+                match kind {
+                    ShadowKind::Map {
+                        camera,
+                        filter: (blur, samples, bias, slope_bias),
+                        size: (w, h),
+                        seed,
+                    } => {
+                        let method = ShadowMethod::Map {
+                            resolution: w,
+                            blur,
+                            samples,
+                            bias,
+                            slope_bias,
+                            file: None,
+                            save: None,
+                        };
+                        let sd = ShadowDesc {
+                            camera,
+                            ..common::shadow(&name, method, density, color)
+                        };
+                        let frame = lightrig::shadow_camera(&sd, &window).unwrap();
+                        let map = DepthMap::new(frame, w, h, depths(w, h, seed)).unwrap();
+                        shadows.push(sd);
+                        maps.push(Some(Arc::new(map)));
+                    }
+                    ShadowKind::Traced => {
+                        let method = ShadowMethod::Raytraced {
+                            soft_radius: 0.0,
+                            samples: 1,
+                            bias: 1e-3,
+                        };
+                        shadows.push(common::shadow(&name, method, density, color));
+                        maps.push(None);
+                    }
+                }
+                d.shadows.push(name);
+            }
+            let cards = cards();
+            let res = Resources {
+                blockers: &cards,
+                textures: &[],
+                shadows: &shadows,
+                maps: &maps,
+                images: None,
+                shadow_origins: &[],
+            };
+            Light::compile_with(&d, &res).unwrap()
+        })
 }
 
 /// Points around the light's cone, its apex, behind it, and not finite.
@@ -154,6 +316,53 @@ fn bits(i: &Option<Illumination>) -> Option<[u32; 8]> {
             i.distance.to_bits(),
         ]
     })
+}
+
+/// `Light::illuminate_many` against `Light::illuminate_with` at every
+/// point, and the portable and the dispatched builds against both.
+fn check_many<O: Occluder>(l: &Light, points: &[Vec3], occ: &O) -> Result<(), TestCaseError> {
+    let mut out = vec![None; points.len()];
+    l.illuminate_many(points, occ, &mut out);
+    for (i, p) in points.iter().enumerate() {
+        prop_assert_eq!(
+            bits(&out[i]),
+            bits(&l.illuminate_with(*p, occ)),
+            "point {} {}",
+            i,
+            p
+        );
+    }
+    for (c, chunk) in points.chunks(LANES).enumerate() {
+        let lanes = PointLanes::from_points(chunk);
+        let portable = l.illuminate_lanes_portable(&lanes, occ);
+        let dispatched = l.illuminate_lanes(&lanes, occ);
+        for i in 0..chunk.len() {
+            prop_assert_eq!(
+                bits(&portable.get(i)),
+                bits(&out[c * LANES + i]),
+                "point {} {}",
+                c * LANES + i,
+                chunk[i]
+            );
+            prop_assert_eq!(bits(&dispatched.get(i)), bits(&out[c * LANES + i]));
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2048))]
+
+    /// Lights with shadow maps (the lanes' `DepthMap::visibility_lanes`),
+    /// from their own window or a cheated camera, with every filter, next
+    /// to ray-traced shadows and every other stage of [`any_light`].
+    #[test]
+    fn shadow_maps_many_is_one_by_one(
+        l in any_shadowed_light(),
+        points in prop::collection::vec(point(), 1..(3 * LANES + 3)),
+    ) {
+        check_many(&l, &points, &Slab)?;
+    }
 }
 
 proptest! {
@@ -298,8 +507,9 @@ impl Occluder for Slab {
 }
 
 /// The stages the lanes run per lane with the scalar code — a cookie, a
-/// slide, color noise, a shadow map and a ray-traced shadow — after the
-/// cut, a sheared shape and a card, before the falloff and the beam: every
+/// slide, color noise and a ray-traced shadow — and a shadow map (looked
+/// up in lanes), after the cut, a sheared shape and a card, before the
+/// falloff and the beam: every
 /// point of a grid agrees bit for bit, and each stage really acts (its
 /// probe factor is below 1 at some lit points, so a stage the lanes
 /// skipped would show).

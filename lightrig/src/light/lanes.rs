@@ -5,14 +5,18 @@
 //! registers in the portable build): the transform into light space, the
 //! plain pyramid's clip with the superellipse's quick tests, the blockers,
 //! the color, the ultraviolet and the direction run for 8 points per
-//! instruction. The other stages (the truncated pyramid, cuton/cutoff,
-//! textures, shadows, falloff, beam) run per live lane with the scalar
-//! code. On x86-64 a copy compiled for AVX2 is chosen at run time when the
-//! processor has it; the default build stays portable.
+//! instruction, and so do shadow-map lookups
+//! (`shadowmap::DepthMap::visibility_lanes`: the projection, the bias and
+//! the filter's taps, the depths read per lane). The other stages (the
+//! truncated pyramid, cuton/cutoff, textures, ray-traced shadows, falloff,
+//! beam) run per live lane with the scalar code. On x86-64 a copy compiled
+//! for AVX2 is chosen at run time when the processor has it; the default
+//! build stays portable.
 
 use super::compile::{Light, Stage};
 use super::evaluate::{at_point, At, Factor, Illumination};
 use super::placement::{transform_row, Source};
+use super::shadows::Shadow;
 use crate::resources::Occluder;
 use glam::Vec3;
 use wide::{f32x8, CmpGt, CmpLe};
@@ -20,6 +24,9 @@ use wide::{f32x8, CmpGt, CmpLe};
 /// The number of points [`Light::illuminate_lanes`] evaluates together (the
 /// lanes of [`superellipse::Superellipse::clip_lanes`]).
 pub const LANES: usize = superellipse::LANES;
+
+// The shadow maps' lanes are the same.
+const _: () = assert!(shadowmap::LANES == LANES);
 
 /// A bit per lane, lane `i` at bit `i`.
 const ALL: u32 = (1 << LANES) - 1;
@@ -205,20 +212,33 @@ impl Light {
                     }
                 }
                 _ => {
-                    // The scalar stage in each live lane.
                     let mut a = atten.to_array();
                     let mut c = color.map(f32x8::to_array);
-                    for i in live(dead) {
-                        let at = At {
-                            world: p.point(i),
-                            light: Vec3::new(local.0[i], local.1[i], local.2[i]),
-                        };
-                        match stage.factor::<false, O>(&at, &self.frame, occ) {
-                            Factor::Atten(f) => a[i] *= f,
-                            Factor::Color(f) => {
-                                c[0][i] *= f.x;
-                                c[1][i] *= f.y;
-                                c[2][i] *= f.z;
+                    if let Stage::Shadow(Shadow::Map(m)) = stage {
+                        // A shadow map, looked up in lanes (out of line;
+                        // handled here rather than in an arm of its own,
+                        // which cost the plain cone 2 instructions per
+                        // point in register moves).
+                        let f = m.factor_lanes(p, !dead & ALL);
+                        for (c, f) in c.iter_mut().zip(f) {
+                            for (c, f) in c.iter_mut().zip(f) {
+                                *c *= f;
+                            }
+                        }
+                    } else {
+                        // The scalar stage in each live lane.
+                        for i in live(dead) {
+                            let at = At {
+                                world: p.point(i),
+                                light: Vec3::new(local.0[i], local.1[i], local.2[i]),
+                            };
+                            match stage.factor::<false, O>(&at, &self.frame, occ) {
+                                Factor::Atten(f) => a[i] *= f,
+                                Factor::Color(f) => {
+                                    c[0][i] *= f.x;
+                                    c[1][i] *= f.y;
+                                    c[2][i] *= f.z;
+                                }
                             }
                         }
                     }

@@ -3,6 +3,7 @@
 //! answered by ray tracing through the caller's [`Occluder`]; translucent
 //! (density below 1) and colored.
 
+use super::lanes::{PointLanes, LANES};
 use super::placement::Source;
 use crate::params::{ShadowDesc, ShadowMethod};
 use crate::resources::{frame_of, Occluder, Resources, ShadowTarget};
@@ -56,10 +57,25 @@ impl MapShadow {
         .clamped()
     }
 
+    /// The shadow's RGB factor at world point `p`.
     #[inline]
     fn factor(&self, p: Vec3) -> Vec3 {
         let v = self.map.visibility_clamped(p, &self.filter);
         shadowmap::shadow_factor(v, self.density, self.color)
+    }
+
+    /// [`MapShadow::factor`] at the [`LANES`] world points `p`, per
+    /// channel then lane, for the lanes whose bit is set in `live` (the
+    /// others are unspecified): the same bits per lane
+    /// ([`DepthMap::visibility_lanes`], [`shadowmap::shadow_factor_lanes`]).
+    /// Out of line, so that the lanes' stage loop carries none of its code
+    /// (which would cost the lights without a map).
+    #[inline(never)]
+    pub(super) fn factor_lanes(&self, p: &PointLanes, live: u32) -> [[f32; LANES]; 3] {
+        let v = self
+            .map
+            .visibility_lanes(&p.x, &p.y, &p.z, live, &self.filter);
+        shadowmap::shadow_factor_lanes(&v, self.density, self.color)
     }
 
     /// One bilinear tap, same biases (for fog).

@@ -84,19 +84,17 @@ impl DepthMap {
         let u = (splat(0.5) - splat(0.5) * nx) * splat(w) - splat(0.5);
         let v = (splat(0.5) - splat(0.5) * ny) * splat(h) - splat(0.5);
         let side = f.blur * w;
-        let half = 0.5 * side;
+        let half = (0.5 * side).max(0.0);
         // Not wholly outside: some tap reads a texel of the map.
         let reaches = (u + splat(half)).cmp_gt(splat(-1.0))
             & (u - splat(half)).cmp_lt(splat(w))
             & (v + splat(half)).cmp_gt(splat(-1.0))
             & (v - splat(half)).cmp_lt(splat(h));
-        // Every tap's 4 texels are inside the map (the reach is `half` for
-        // a clamped filter).
-        let reach = splat(half.abs());
-        let inside = (u - reach).cmp_ge(splat(1.0))
-            & (u + reach).cmp_le(splat(w - 2.0))
-            & (v - reach).cmp_ge(splat(1.0))
-            & (v + reach).cmp_le(splat(h - 2.0));
+        // Every tap's 4 texels are inside the map.
+        let inside = (u - splat(half)).cmp_ge(splat(1.0))
+            & (u + splat(half)).cmp_le(splat(w - 2.0))
+            & (v - splat(half)).cmp_ge(splat(1.0))
+            & (v + splat(half)).cmp_le(splat(h - 2.0));
         let looked = (windowed & reaches).move_mask() as u32 & live;
         let fast = looked & inside.move_mask() as u32;
         let mut out = if fast == 0 {

@@ -204,7 +204,9 @@ impl DepthMap {
         let u = (0.5 - 0.5 * n.x) * w - 0.5;
         let v = (0.5 - 0.5 * n.y) * h - 0.5;
         let side = f.blur * w;
-        let half = 0.5 * side;
+        // (At least 0: an unclamped negative blur is a single tap, so that
+        // the inside test below holds for every tap.)
+        let half = (0.5 * side).max(0.0);
         // Wholly outside: every tap reads only texels beyond the edges.
         if !(u + half > -1.0 && u - half < w && v + half > -1.0 && v - half < h) {
             return 1.0;
@@ -215,11 +217,9 @@ impl DepthMap {
         }
         let z = local.z - bias;
         // With a texel of slack around the footprint's reach, every tap's
-        // 4 texels are inside the map: no edge tests. (The reach is `half`
-        // for a clamped filter; an unclamped negative blur reaches as far.)
-        let reach = half.abs();
+        // 4 texels are inside the map: no edge tests.
         let inside =
-            u - reach >= 1.0 && u + reach <= w - 2.0 && v - reach >= 1.0 && v + reach <= h - 2.0;
+            u - half >= 1.0 && u + half <= w - 2.0 && v - half >= 1.0 && v + half <= h - 2.0;
         if half == 0.0 || f.samples == 1 {
             let t = if inside {
                 self.tap_inside(u, v, z)

@@ -180,7 +180,8 @@ proptest! {
     /// Unclamped filters of finite fields give unspecified values, in
     /// lanes and in `visibility_clamped`, but never a panic (a negative
     /// blur once let a footprint over the edge of a small map pass
-    /// `visibility_clamped`'s test for a footprint inside).
+    /// `visibility_clamped`'s test for a footprint inside; it is now a
+    /// single tap).
     #[test]
     fn unclamped_filters_do_not_panic(
         map in map(),

@@ -132,7 +132,7 @@ static PATTERNS: OnceLock<Vec<Vec2>> = OnceLock::new();
 /// one tap, the mean offset is exactly 0, a single tap is the centre, and
 /// for `n` a power of two this is the Hammersley set itself, with one tap
 /// in every elementary box of area `1 / n`.
-fn taps(n: u32) -> &'static [Vec2] {
+pub(crate) fn taps(n: u32) -> &'static [Vec2] {
     let all = PATTERNS.get_or_init(|| {
         let mut all = Vec::with_capacity((MAX_SAMPLES * (MAX_SAMPLES + 1) / 2) as usize);
         for n in 1..=MAX_SAMPLES {
@@ -204,7 +204,9 @@ impl DepthMap {
         let u = (0.5 - 0.5 * n.x) * w - 0.5;
         let v = (0.5 - 0.5 * n.y) * h - 0.5;
         let side = f.blur * w;
-        let half = 0.5 * side;
+        // (At least 0: an unclamped negative blur is a single tap, so that
+        // the inside test below holds for every tap.)
+        let half = (0.5 * side).max(0.0);
         // Wholly outside: every tap reads only texels beyond the edges.
         if !(u + half > -1.0 && u - half < w && v + half > -1.0 && v - half < h) {
             return 1.0;

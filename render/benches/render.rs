@@ -95,5 +95,100 @@ fn renders(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bvh_build, primary_rays, renders);
+/// Pre-made shading inputs from a fixed seed: `groups` groups of
+/// [`lightrig_render::shade::LANES`] points (unit normal, face-forwarded
+/// view vector, what a light delivers), every lane lit.
+#[allow(clippy::type_complexity)]
+fn shading_inputs(
+    groups: usize,
+) -> Vec<(
+    lightrig::IlluminationLanes,
+    [[f32; lightrig_render::shade::LANES]; 3],
+    [[f32; lightrig_render::shade::LANES]; 3],
+)> {
+    use glam::Vec3;
+    const LANES: usize = lightrig_render::shade::LANES;
+    let mut seed = 0x9e37_79b9_u32;
+    // xorshift32, in [0, 1).
+    let mut uniform = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 17;
+        seed ^= seed << 5;
+        (seed >> 8) as f32 / (1u32 << 24) as f32
+    };
+    let unit = |u: f32, w: f32| {
+        let z = 2.0 * u - 1.0;
+        let phi = std::f32::consts::TAU * w;
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        Vec3::new(r * phi.cos(), r * phi.sin(), z)
+    };
+    (0..groups)
+        .map(|_| {
+            let mut il = lightrig::IlluminationLanes {
+                lit: (1 << LANES) - 1,
+                ..Default::default()
+            };
+            let (mut n, mut v) = ([[0.0; LANES]; 3], [[0.0; LANES]; 3]);
+            for i in 0..LANES {
+                let ni = unit(uniform(), uniform());
+                let vi = unit(uniform(), uniform());
+                let vi = if ni.dot(vi) < 0.0 { -vi } else { vi };
+                let li = unit(uniform(), uniform());
+                for k in 0..3 {
+                    n[k][i] = ni[k];
+                    v[k][i] = vi[k];
+                    il.to_light[k][i] = li[k];
+                    il.color[k][i] = 0.5 + 0.5 * uniform();
+                }
+                il.distance[i] = 1.0;
+            }
+            (il, n, v)
+        })
+        .collect()
+}
+
+/// One light's share at 8192 points: `Material::shade` point by point
+/// against `Material::shade_lanes` 8 points a call (a plastic with a
+/// highlight, about half the points facing the light).
+fn shading(c: &mut Criterion) {
+    use lightrig_render::shade::{Material, LANES};
+    let inputs = shading_inputs(1024);
+    let doc = fig02::fig02(16, 12, 1);
+    let scene = lightrig_render::Scene::from_document(&doc).unwrap();
+    let light = &scene.lights()[0];
+    let material = Material {
+        ks: 0.5,
+        exponent: 20.0,
+        ..Material::default_with_color(glam::Vec3::new(0.8, 0.6, 0.4))
+    };
+    let mut group = c.benchmark_group("shade one light, 1 thread");
+    group.throughput(Throughput::Elements((inputs.len() * LANES) as u64));
+    group.bench_function("Material::shade 8192 points", |b| {
+        b.iter(|| {
+            let mut sum = glam::Vec3::ZERO;
+            for (il, n, v) in &inputs {
+                for i in 0..LANES {
+                    let ill = il.get(i).unwrap();
+                    let ni = glam::Vec3::new(n[0][i], n[1][i], n[2][i]);
+                    let vi = glam::Vec3::new(v[0][i], v[1][i], v[2][i]);
+                    sum += material.shade(light, black_box(&ill), ni, vi);
+                }
+            }
+            black_box(sum)
+        })
+    });
+    group.bench_function("Material::shade_lanes 8192 points", |b| {
+        b.iter(|| {
+            let mut sum = 0.0;
+            for (il, n, v) in &inputs {
+                let out = material.shade_lanes(light, black_box(il), !0, n, v);
+                sum += out[0][0] + out[1][LANES - 1];
+            }
+            black_box(sum)
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bvh_build, primary_rays, renders, shading);
 criterion_main!(benches);

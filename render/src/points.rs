@@ -541,7 +541,7 @@ impl ShadingPoints {
     /// whose object `lit(object, l)` says it lights, the light arriving
     /// ([`Light::illuminate_lanes_each`], with ray-traced shadows answered
     /// by `occluder` for the point's surface) and the material's share
-    /// ([`Material::shade`]), into `out[l * len + point]`; every other
+    /// ([`Material::shade_lanes`], bit for bit [`Material::shade`]), into `out[l * len + point]`; every other
     /// entry is zero. `out` is resized to `lights.len() * len`.
     pub fn light(
         &self,
@@ -583,22 +583,29 @@ impl ShadingPoints {
                     let occ: [&SceneOccluder<'_>; LANES] =
                         std::array::from_fn(|i| &occluders[lanes.start + i]);
                     let il = light.illuminate_lanes_each(&p, &occ);
-                    let mut lit = il.lit & ((1u32 << count) - 1);
-                    while lit != 0 {
-                        let i = lit.trailing_zeros() as usize;
-                        lit &= lit - 1;
-                        let Some(illumination) = il.get(i) else {
-                            continue;
-                        };
-                        let k = start + i;
-                        out[k] = PointLight {
-                            share: material.shade(
-                                light,
-                                &illumination,
-                                self.normal(k),
-                                self.view(k),
-                            ),
-                            ultraviolet: illumination.ultraviolet,
+                    let lit = il.lit & ((1u32 << count) - 1);
+                    if lit == 0 {
+                        continue;
+                    }
+                    // The material's response in lanes.
+                    let n = [
+                        lane(&self.nx, start),
+                        lane(&self.ny, start),
+                        lane(&self.nz, start),
+                    ];
+                    let v = [
+                        lane(&self.vx, start),
+                        lane(&self.vy, start),
+                        lane(&self.vz, start),
+                    ];
+                    let share = material.shade_lanes(light, &il, lit, &n, &v);
+                    let mut bits = lit;
+                    while bits != 0 {
+                        let i = bits.trailing_zeros() as usize;
+                        bits &= bits - 1;
+                        out[start + i] = PointLight {
+                            share: Vec3::new(share[0][i], share[1][i], share[2][i]),
+                            ultraviolet: il.ultraviolet[i],
                         };
                     }
                 }

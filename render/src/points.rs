@@ -272,7 +272,7 @@ impl ShadingPoints {
         offsets: &[(f32, f32)],
         point_of: &mut Vec<u32>,
     ) {
-        assert!(spp > 0 && surfaces.len() % spp == 0 && weights.len() == surfaces.len());
+        assert!(spp > 0 && surfaces.len().is_multiple_of(spp) && weights.len() == surfaces.len());
         self.merged.clear();
         self.sources.clear();
         point_of.clear();

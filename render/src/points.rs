@@ -792,7 +792,8 @@ mod tests {
 
     #[test]
     fn pixel_mode_merges_one_surface_at_the_weighted_centroid() {
-        // One pixel of 4 samples on one plane, weights 1, 2, 3, 4.
+        // One pixel of 4 samples on one plane, weights 1, 2, 3, 4, at the
+        // corners of its footprint.
         let s = [
             floor(0.0, 0.0, 0, 0),
             floor(1.0, 0.0, 0, 0),
@@ -800,16 +801,81 @@ mod tests {
             floor(1.0, 1.0, 0, 0),
         ];
         let w = [1.0, 2.0, 3.0, 4.0];
-        let (points, point_of) = build(Shading::Pixel, 4, &s, &w);
-        assert_eq!(points.len(), 1);
-        assert!(point_of.iter().all(|&p| p == 0));
+        let offsets = [(-0.25, -0.25), (0.25, -0.25), (-0.25, 0.25), (0.25, 0.25)];
+        let mut points = ShadingPoints::default();
+        let mut point_of = Vec::new();
+        points.build(Shading::Pixel, 4, &s, &w, &offsets, &mut point_of);
+        // The merged point, and the two probes: the samples nearest
+        // opposite corners (lowest and highest dx + dy: samples 0 and 3).
+        assert_eq!(points.len(), 3);
+        assert!(point_of.iter().all(|&p| p == point_of[0]));
+        let m = point_of[0] as usize;
         // Centroid by hand: x = (2 + 4) / 10, z = (3 + 4) / 10.
-        let c = points.position(0);
+        let c = points.position(m);
         assert!((c - Vec3::new(0.6, 0.0, 0.7)).length() < 1e-6, "{c}");
-        assert_eq!(points.normal(0), Vec3::Y);
+        assert_eq!(points.normal(m), Vec3::Y);
+        let probes: Vec<Vec3> = (0..3)
+            .filter(|&i| i != m)
+            .map(|i| points.position(i))
+            .collect();
+        assert!(
+            probes.contains(&s[0].p) && probes.contains(&s[3].p),
+            "{probes:?}"
+        );
         // Weights summing to zero (a tent filter's corners): the plain mean.
-        let (points, _) = build(Shading::Pixel, 4, &s, &[0.0; 4]);
-        assert!((points.position(0) - Vec3::new(0.5, 0.0, 0.5)).length() < 1e-6);
+        let mut point_of = Vec::new();
+        points.build(Shading::Pixel, 4, &s, &[0.0; 4], &offsets, &mut point_of);
+        let c = points.position(point_of[0] as usize);
+        assert!((c - Vec3::new(0.5, 0.0, 0.5)).length() < 1e-6, "{c}");
+    }
+
+    #[test]
+    fn pixel_mode_splits_where_a_probe_sees_other_light() {
+        let s = [
+            floor(0.0, 0.0, 0, 0),
+            floor(1.0, 0.0, 0, 0),
+            floor(0.0, 1.0, 0, 0),
+            floor(1.0, 1.0, 0, 0),
+        ];
+        let offsets = [(-0.25, -0.25), (0.25, -0.25), (-0.25, 0.25), (0.25, 0.25)];
+        for (probe_share, split) in [
+            (0.5, false),
+            // Within 1/256 + 1/32 of the larger: the same light.
+            (0.5 + 0.5 / 32.0, false),
+            (0.6, true),
+            (0.0, true),
+        ] {
+            let mut points = ShadingPoints::default();
+            let mut point_of = Vec::new();
+            points.build(Shading::Pixel, 4, &s, &[1.0; 4], &offsets, &mut point_of);
+            let merged = point_of[0] as usize;
+            // One light: the merged point gets 0.5, the probes `probe_share`.
+            let lit: Vec<PointLight> = (0..points.len())
+                .map(|i| PointLight {
+                    share: Vec3::splat(if i == merged { 0.5 } else { probe_share }),
+                    ultraviolet: 0.0,
+                })
+                .collect();
+            let mut refined = ShadingPoints::default();
+            points.refine(1, &lit, &s, &mut point_of, &mut refined);
+            if split {
+                // The probes keep their points, the other two samples get
+                // points of their own after the first set's.
+                let n = points.len() as u32;
+                assert!(point_of.iter().all(|&p| p as usize != merged));
+                assert_eq!(refined.len(), 2);
+                assert!(point_of[1] >= n && point_of[2] >= n, "{point_of:?}");
+                assert!(point_of[0] < n && point_of[3] < n, "{point_of:?}");
+                assert_eq!(points.position(point_of[0] as usize), s[0].p);
+                assert_eq!(refined.position((point_of[1] - n) as usize), s[1].p);
+            } else {
+                assert!(
+                    point_of.iter().all(|&p| p as usize == merged),
+                    "{probe_share}"
+                );
+                assert!(refined.is_empty());
+            }
+        }
     }
 
     #[test]
@@ -829,25 +895,27 @@ mod tests {
             (tilted(5.0), false, "a normal 5 degrees away"),
             // 0.05 off the plane at distance 10: 5e-3 > 1e-3 of it.
             (above, true, "a layer above the plane"),
-            (SampleSurface::MISS, true, "a miss"),
         ] {
-            let s = [floor(0.0, 0.0, 0, 0), other];
-            let (points, point_of) = build(Shading::Pixel, 2, &s, &[1.0, 1.0]);
-            let expected = if !other.is_hit() {
-                1
-            } else if apart {
-                2
-            } else {
-                1
-            };
-            assert_eq!(points.len(), expected, "{why}");
-            if other.is_hit() {
-                assert_eq!(point_of[0] != point_of[1], apart, "{why}");
-            } else {
-                assert_eq!(point_of[1], NO_POINT);
-            }
+            // Four samples on the floor (a merged point), a fifth `other`.
+            let mut s: Vec<SampleSurface> =
+                (0..4).map(|i| floor(i as f32 * 0.1, 0.0, 0, 0)).collect();
+            s.push(other);
+            let offsets = vec![(0.0, 0.0); 5];
+            let mut points = ShadingPoints::default();
+            let mut point_of = Vec::new();
+            points.build(Shading::Pixel, 5, &s, &[1.0; 5], &offsets, &mut point_of);
+            assert!(point_of[..4].iter().all(|&p| p == point_of[0]), "{why}");
+            assert_eq!(point_of[4] != point_of[0], apart, "{why}");
         }
-        // Samples of different pixels never merge.
+        // Misses have no point; small groups and samples of different
+        // pixels are never merged.
+        let s = [
+            floor(0.0, 0.0, 0, 0),
+            SampleSurface::MISS,
+            floor(0.0, 0.0, 0, 0),
+        ];
+        let (points, point_of) = build(Shading::Pixel, 3, &s, &[1.0; 3]);
+        assert_eq!((points.len(), point_of[1]), (2, NO_POINT));
         let s = [floor(0.0, 0.0, 0, 0), floor(0.0, 0.0, 0, 0)];
         let (points, _) = build(Shading::Pixel, 1, &s, &[1.0, 1.0]);
         assert_eq!(points.len(), 2);

@@ -25,6 +25,7 @@ mod error;
 mod evaluate;
 mod lanes;
 mod placement;
+mod point_lanes;
 mod probe;
 mod properties;
 mod shadows;

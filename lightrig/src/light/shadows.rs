@@ -3,8 +3,8 @@
 //! answered by ray tracing through the caller's [`Occluder`]; translucent
 //! (density below 1) and colored.
 
-use super::lanes::{PointLanes, LANES};
 use super::placement::Source;
+use super::point_lanes::{PointLanes, LANES};
 use crate::params::{ShadowDesc, ShadowMethod};
 use crate::resources::{frame_of, Occluder, Resources, ShadowTarget};
 use glam::Vec3;

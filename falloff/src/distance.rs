@@ -271,6 +271,46 @@ impl DistanceFalloff {
         }
     }
 
+    /// [`DistanceFalloff::factor`] at every distance of `d`, bit for bit
+    /// (property-tested). Beyond `L` with the inverse square or the
+    /// inverse law (`α` 2 or 1, no `powf`), the power law's arithmetic
+    /// runs over all the lanes at once, branch-free, so that the compiler
+    /// can keep it in SIMD registers; the other distances (inside `L`,
+    /// NaN) and the other exponents go through `factor` one by one.
+    #[inline]
+    #[must_use]
+    pub fn factor_lanes<const N: usize>(&self, d: &[f32; N]) -> [f32; N] {
+        if matches!(self.shape, Shape::Constant | Shape::Dark) {
+            return [1.0; N];
+        }
+        if !(self.alpha == 2.0 || self.alpha == 1.0) {
+            return d.map(|d| self.factor(d));
+        }
+        // `power_ratio`, in every lane.
+        let l = f64::from(self.l);
+        let mut out = [0.0f32; N];
+        if self.alpha == 2.0 {
+            for (o, &d) in out.iter_mut().zip(d) {
+                let r = l / f64::from(d);
+                *o = (r * r) as f32;
+            }
+        } else {
+            for (o, &d) in out.iter_mut().zip(d) {
+                *o = (l / f64::from(d)) as f32;
+            }
+        }
+        // The lanes inside `L` (or NaN), alone.
+        let beyond = |d: f32| d >= self.l;
+        if !d.iter().fold(true, |all, &d| all & beyond(d)) {
+            for (o, &d) in out.iter_mut().zip(d) {
+                if !beyond(d) {
+                    *o = self.factor(d);
+                }
+            }
+        }
+        out
+    }
+
     /// The slope `I'(d)`, intensity per light-space unit, <= 0: the
     /// analytic derivative of [`DistanceFalloff::intensity`].
     ///

@@ -421,6 +421,42 @@ mod distance {
             }
         }
     }
+
+    /// 8 distances around `l`: mostly beyond it (the lanes' own path),
+    /// some inside, at it, at 0, behind, infinite or NaN.
+    fn lane_distances(l: f32) -> impl Strategy<Value = [f32; 8]> {
+        prop::array::uniform8(prop_oneof![
+            8 => (1.0f32..1e4).prop_map(move |x| l * x),
+            2 => (0.0f32..1.0).prop_map(move |x| l * x),
+            1 => Just(l),
+            1 => prop_oneof![
+                Just(0.0f32), Just(-0.0f32), Just(-1.0f32),
+                Just(f32::INFINITY), Just(f32::NAN),
+            ],
+            1 => not_nan(),
+        ])
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2048))]
+
+        /// `factor_lanes` is `factor` in every lane, bit for bit (any NaN
+        /// equal to any NaN), for every kind of falloff.
+        #[test]
+        fn factor_lanes_is_factor(
+            (f, d) in prop_oneof![
+                clamp_params().prop_map(|(k, m, l, a)| DistanceFalloff::new(k, m, l, a).unwrap()),
+                any_falloff(),
+            ]
+            .prop_flat_map(|f| (Just(f), lane_distances(f.canonical_distance()))),
+        ) {
+            let lanes = f.factor_lanes(&d);
+            for (d, v) in d.iter().zip(lanes) {
+                let one = f.factor(*d);
+                prop_assert!(v.to_bits() == one.to_bits() || (v.is_nan() && one.is_nan()), "{:?} at {}: {} != {}", f, d, v, one);
+            }
+        }
+    }
 }
 
 mod beam {

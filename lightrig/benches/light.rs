@@ -1,8 +1,9 @@
 //! Cost per light evaluation (section 3: a feature that is off costs
 //! nothing): a plain cone, a light with every feature of the model on, the
 //! light of issue 10's second target (shape, cutoff, two blockers, a cookie
-//! and a shadow-map lookup), and a light whose features are present but
-//! disabled.
+//! and a shadow-map lookup), a light whose features are present but
+//! disabled, and a fill light of the peer scene (shapeless, inverse-square
+//! falloff).
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -212,6 +213,23 @@ fn bench(c: &mut Criterion) {
     )
     .unwrap();
     assert_eq!(off.stage_count(), plain.stage_count());
+    // A fill light of the peer scene (bench/peers.rig): shapeless, inverse
+    // square falloff from 1 unit with M = 1000.
+    let fill = Light::compile(
+        &desc(
+            LightParams {
+                shape: None,
+                intensity: 1.5915,
+                falloff: 2.0,
+                falloff_distance: 1.0,
+                max_intensity: Some(1000.0),
+                ..LightParams::default()
+            },
+            vec![],
+        ),
+        &[],
+    )
+    .unwrap();
     let (issue10, _dir) = issue10(&blockers);
     assert_eq!(issue10.stage_count(), 6);
 
@@ -223,6 +241,7 @@ fn bench(c: &mut Criterion) {
         ("every_feature", &full),
         ("issue10_features", &issue10),
         ("features_off", &off),
+        ("peers_fill", &fill),
     ] {
         g.bench_function(name, |b| {
             b.iter_batched_ref(

@@ -84,7 +84,7 @@ fn any_desc() -> impl Strategy<Value = LightDesc> {
         ),
         (
             prop::bool::ANY,
-            prop_oneof![Just(0.0f32), span(0.5, 3.0)],
+            prop_oneof![Just(0.0f32), Just(1.0f32), Just(2.0f32), span(0.5, 3.0)],
             prop_oneof![Just(0.0f32), span(0.5, 3.0)],
             0u8..3,
         ),

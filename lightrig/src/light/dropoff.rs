@@ -7,6 +7,7 @@ use crate::params::LightParams;
 use falloff::DistanceFalloff;
 use glam::{Vec2, Vec3};
 use std::f32::consts::FRAC_PI_2;
+use wide::{f32x8, CmpGt};
 
 /// The distance falloff, `I(d) / K`.
 #[derive(Clone, Copy, Debug)]
@@ -42,6 +43,22 @@ impl Falloff {
             l.length()
         };
         self.curve.factor(d)
+    }
+
+    /// [`Falloff::factor`] at the light-space points `(x[i], y[i], z[i])`:
+    /// the distances in lanes, then [`DistanceFalloff::factor_lanes`]. Bit
+    /// for bit the scalar values.
+    #[inline(always)]
+    pub(super) fn factor_lanes(&self, x: f32x8, y: f32x8, z: f32x8) -> f32x8 {
+        let d = if self.parallel {
+            // `l.z.max(0.0)`: 0 for NaN too (the sign of a zero does not
+            // matter to the curve).
+            z.cmp_gt(f32x8::ZERO).blend(z, f32x8::ZERO)
+        } else {
+            // `Vec3::length`: glam's sum in glam's order.
+            (x * x + y * y + z * z).sqrt()
+        };
+        f32x8::new(self.curve.factor_lanes(&d.to_array()))
     }
 }
 

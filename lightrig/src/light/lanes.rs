@@ -7,11 +7,13 @@
 //! the color, the ultraviolet and the direction run for 8 points per
 //! instruction, and so do shadow-map lookups
 //! (`shadowmap::DepthMap::visibility_lanes`: the projection, the bias and
-//! the filter's taps, the depths read per lane). The other stages (the
-//! truncated pyramid, cuton/cutoff, textures, ray-traced shadows, falloff,
-//! beam) run per live lane with the scalar code. On x86-64 a copy compiled
-//! for AVX2 is chosen at run time when the processor has it; the default
-//! build stays portable.
+//! the filter's taps, the depths read per lane) and the distance falloff
+//! (the distances, and beyond L the inverse-square or inverse law:
+//! `falloff::DistanceFalloff::factor_lanes`; the clamp inside L and other
+//! exponents per lane). The other stages (the truncated pyramid,
+//! cuton/cutoff, textures, ray-traced shadows, beam) run per live lane with
+//! the scalar code. On x86-64 a copy compiled for AVX2 is chosen at run
+//! time when the processor has it; the default build stays portable.
 
 use super::compile::{Light, Stage};
 use super::evaluate::{at_point, At, Factor, Illumination};
@@ -19,6 +21,7 @@ use super::placement::{transform_row, Source};
 use super::shadows::Shadow;
 use crate::resources::Occluder;
 use glam::Vec3;
+use std::hint::black_box;
 use wide::{f32x8, CmpGt, CmpLe};
 
 /// The number of points [`Light::illuminate_lanes`] evaluates together (the
@@ -189,7 +192,7 @@ impl Light {
             transform_row(&m, 1, px, py, pz),
             transform_row(&m, 2, px, py, pz),
         );
-        let local = (lx.to_array(), ly.to_array(), lz.to_array());
+        let local = [lx.to_array(), ly.to_array(), lz.to_array()];
         let mut atten = f32x8::ONE;
         let mut color = [f32x8::ONE; 3];
         // Dead lanes, a bit each.
@@ -200,7 +203,11 @@ impl Light {
                 Stage::Shape(s) if !s.truncated => atten *= s.clip_lanes(lx, ly, lz),
                 Stage::Shape(s) => atten = each_live(atten, dead, &local, |l| s.clip(l)),
                 Stage::Falloff(f) => {
-                    atten = each_live(atten, dead, &local, |l| at_point(l, |l| f.factor(l)));
+                    // Through `black_box`, as in `Stage::factor`: else the
+                    // compiler computes the distances before the loop, for
+                    // every light, whether it has a falloff or not.
+                    let (x, y, z) = black_box((lx, ly, lz));
+                    atten *= f.factor_lanes(x, y, z);
                 }
                 Stage::Beam(b) => {
                     atten = each_live(atten, dead, &local, |l| at_point(l, |l| b.factor(l)));
@@ -230,7 +237,7 @@ impl Light {
                         for i in live(dead) {
                             let at = At {
                                 world: p.point(i),
-                                light: Vec3::new(local.0[i], local.1[i], local.2[i]),
+                                light: Vec3::new(local[0][i], local[1][i], local[2][i]),
                             };
                             match stage.factor::<false, O>(&at, &self.frame, occ) {
                                 Factor::Atten(f) => a[i] *= f,
@@ -314,12 +321,12 @@ fn max_element(r: f32x8, g: f32x8, b: f32x8) -> f32x8 {
 fn each_live(
     atten: f32x8,
     dead: u32,
-    local: &([f32; LANES], [f32; LANES], [f32; LANES]),
+    local: &[[f32; LANES]; 3],
     factor: impl Fn(Vec3) -> f32,
 ) -> f32x8 {
     let mut a = atten.to_array();
     for i in live(dead) {
-        a[i] *= factor(Vec3::new(local.0[i], local.1[i], local.2[i]));
+        a[i] *= factor(Vec3::new(local[0][i], local[1][i], local[2][i]));
     }
     f32x8::new(a)
 }

@@ -226,7 +226,7 @@ impl Light {
                         // handled here rather than in an arm of its own,
                         // which cost the plain cone 2 instructions per
                         // point in register moves).
-                        let f = m.factor_lanes(p, !dead & ALL);
+                        let f = m.factor_lanes(&p.x, &p.y, &p.z, !dead & ALL);
                         for (c, f) in c.iter_mut().zip(f) {
                             for (c, f) in c.iter_mut().zip(f) {
                                 *c *= f;

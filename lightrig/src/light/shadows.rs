@@ -3,13 +3,12 @@
 //! answered by ray tracing through the caller's [`Occluder`]; translucent
 //! (density below 1) and colored.
 
-use super::lanes::{PointLanes, LANES};
 use super::placement::Source;
 use crate::params::{ShadowDesc, ShadowMethod};
 use crate::resources::{frame_of, Occluder, Resources, ShadowTarget};
 use glam::Vec3;
 use projector::{Frame, Projection};
-use shadowmap::{DepthMap, ShadowFilter};
+use shadowmap::{DepthMap, ShadowFilter, LANES};
 use std::sync::Arc;
 
 /// One compiled shadow.
@@ -64,17 +63,21 @@ impl MapShadow {
         shadowmap::shadow_factor(v, self.density, self.color)
     }
 
-    /// [`MapShadow::factor`] at the [`LANES`] world points `p`, per
+    /// [`MapShadow::factor`] at the world points `(x[i], y[i], z[i])`, per
     /// channel then lane, for the lanes whose bit is set in `live` (the
     /// others are unspecified): the same bits per lane
     /// ([`DepthMap::visibility_lanes`], [`shadowmap::shadow_factor_lanes`]).
     /// Out of line, so that the lanes' stage loop carries none of its code
     /// (which would cost the lights without a map).
     #[inline(never)]
-    pub(super) fn factor_lanes(&self, p: &PointLanes, live: u32) -> [[f32; LANES]; 3] {
-        let v = self
-            .map
-            .visibility_lanes(&p.x, &p.y, &p.z, live, &self.filter);
+    pub(super) fn factor_lanes(
+        &self,
+        x: &[f32; LANES],
+        y: &[f32; LANES],
+        z: &[f32; LANES],
+        live: u32,
+    ) -> [[f32; LANES]; 3] {
+        let v = self.map.visibility_lanes(x, y, z, live, &self.filter);
         shadowmap::shadow_factor_lanes(&v, self.density, self.color)
     }
 

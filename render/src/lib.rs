@@ -1,11 +1,13 @@
 //! `render` turns a validated `.rig` [`Document`](rig::Document) into
 //! images: it tessellates the built-in primitives, loads OBJ and glTF meshes,
 //! builds one obvhs BVH over every triangle (the [`Geometry`], built first:
-//! the shadow pass borrows it, the [`Scene`] owns it), traces camera rays
-//! through it in parallel 32 × 32 tiles, shades each hit with RenderMan's
-//! `plastic` under every light selected for the object (Barzel 1997,
-//! section 2.1 for the selection, 2.7 for the effect scales and the
-//! ultraviolet channel), and
+//! the shadow pass borrows it, the [`Scene`] owns it), renders parallel
+//! 32 × 32 tiles in four passes — visibility (each camera sample's
+//! surface), shading points ([`ShadingPoints`]: every hit sample, or one
+//! per surface per pixel), lights (each light over the points it lights,
+//! in SIMD lanes, then RenderMan's `plastic`; Barzel 1997, section 2.1 for
+//! the selection, 2.7 for the effect scales and the ultraviolet channel)
+//! and resolve (the samples through the pixel filter) — and
 //! writes a multi-layer OpenEXR (the beauty plus one layer per light, so a
 //! compositor can rebalance the lights) and an sRGB PNG. Before the tiles,
 //! the [`shadow`] pass renders every referenced depth map from its own

@@ -108,6 +108,7 @@ pub struct Run {
 
 /// The shading points of a part of a tile (see the module doc for the
 /// layout). Reused from strip to strip: [`ShadingPoints::build`] clears it.
+/// The accessors take a point index `i < len()` and panic otherwise.
 #[derive(Clone, Debug, Default)]
 pub struct ShadingPoints {
     len: usize,

@@ -1,18 +1,7 @@
 //! `lightrig check`: reads a scene as render does, without rendering.
 
-use std::process::Command;
-
-fn lightrig(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_lightrig"))
-        .args(args)
-        .output()
-        .expect("run lightrig");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::lightrig;
 
 #[test]
 fn a_shipped_scene_checks_and_is_summarized() {

@@ -5,19 +5,16 @@
 //! EXRs are read back through `lightrig::ImageCache` (the `exr` crate
 //! underneath), as linear 32-bit values of each stored channel.
 
+mod common;
+
 use lightrig::{ColorSpace, ImageCache};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+/// `lightrig ARGS`: success and stderr.
 fn lightrig(args: &[&str]) -> (bool, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_lightrig"))
-        .args(args)
-        .output()
-        .expect("run lightrig");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    let (ok, _, err) = common::lightrig(args);
+    (ok, err)
 }
 
 #[track_caller]

@@ -4,23 +4,13 @@
 //! with `lightrig render --frames` against the still scene placed by the
 //! hand-composed matrix.
 
+mod common;
+use common::lightrig;
+
 use glam::{Mat4, Vec3};
 use lightrig::{ColorSpace, ImageCache};
 use serde_json::Value;
 use std::path::Path;
-use std::process::Command;
-
-fn lightrig(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_lightrig"))
-        .args(args)
-        .output()
-        .expect("run lightrig");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 fn write(dir: &Path, name: &str, text: &str) -> String {
     let p = dir.join(name);

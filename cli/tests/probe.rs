@@ -1,20 +1,10 @@
 //! `lightrig probe` end to end: the binary on small rigs written here.
 
+mod common;
+use common::lightrig;
+
 use serde_json::Value;
 use std::path::Path;
-use std::process::Command;
-
-fn lightrig(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_lightrig"))
-        .args(args)
-        .output()
-        .expect("run lightrig");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 const RIG: &str = r#"
 [[light]]

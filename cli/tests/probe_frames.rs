@@ -1,20 +1,10 @@
 //! `lightrig probe --frame N`: animated values answered for that frame.
 
+mod common;
+use common::lightrig;
+
 use serde_json::{json, Value};
 use std::path::Path;
-use std::process::Command;
-
-fn lightrig(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_lightrig"))
-        .args(args)
-        .output()
-        .expect("run lightrig");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 /// A shapeless light without falloff: what reaches a point is its
 /// intensity times its color. The intensity is keyed linearly (0 at frame

@@ -431,6 +431,22 @@ impl ShadingPoints {
         }
     }
 
+    /// The arrays that lanes read (positions, normals, view directions),
+    /// each padded by [`LANES`].
+    fn lanes_mut(&mut self) -> [&mut Vec<f32>; 9] {
+        [
+            &mut self.x,
+            &mut self.y,
+            &mut self.z,
+            &mut self.nx,
+            &mut self.ny,
+            &mut self.nz,
+            &mut self.vx,
+            &mut self.vy,
+            &mut self.vz,
+        ]
+    }
+
     /// Sorts the points (`src[sources[i]]` for unsorted point `i`) by
     /// (object, material) into the arrays and runs — a counting sort over
     /// the few distinct keys, stable — and renumbers `point_of`.
@@ -477,17 +493,7 @@ impl ShadingPoints {
         self.rank.resize(n, 0);
         // Every entry below `n` is written below, and the padding after:
         // only the lengths need setting (no clearing).
-        for v in [
-            &mut self.x,
-            &mut self.y,
-            &mut self.z,
-            &mut self.nx,
-            &mut self.ny,
-            &mut self.nz,
-            &mut self.vx,
-            &mut self.vy,
-            &mut self.vz,
-        ] {
+        for v in self.lanes_mut() {
             v.resize(n + LANES, 0.0);
         }
         self.ng.resize(n + LANES, Vec3::ZERO);
@@ -519,17 +525,7 @@ impl ShadingPoints {
         }
         // Pad every array with copies of the last point.
         if n > 0 {
-            for v in [
-                &mut self.x,
-                &mut self.y,
-                &mut self.z,
-                &mut self.nx,
-                &mut self.ny,
-                &mut self.nz,
-                &mut self.vx,
-                &mut self.vy,
-                &mut self.vz,
-            ] {
+            for v in self.lanes_mut() {
                 let last = v[n - 1];
                 v[n..].fill(last);
             }

@@ -26,6 +26,47 @@ pub struct SceneFog {
 }
 
 impl SceneFog {
+    /// The fog scale of light `light` (an index into the scene's lights),
+    /// or `None` when it does not scatter.
+    #[must_use]
+    pub fn scale_of(&self, light: usize) -> Option<f32> {
+        self.lights
+            .iter()
+            .find(|&&(i, _)| i as usize == light)
+            .map(|&(_, s)| s)
+    }
+
+    /// One light's fog along the view ray `origin + t·dir` (`ray =
+    /// (origin, unit dir)`), t in [0, t_end]: what [`SceneFog::inscatter`]
+    /// adds to light `index`'s share (zero for a light that does not
+    /// scatter). `light` is that light.
+    pub fn inscatter_one<O: Occluder + ?Sized>(
+        &self,
+        index: usize,
+        light: &Light,
+        occ: &O,
+        (origin, dir): (Vec3, Vec3),
+        t_end: f32,
+        jitter: f32,
+    ) -> Vec3 {
+        if t_end.is_nan() || t_end <= 0.0 {
+            return Vec3::ZERO;
+        }
+        let Some(scale) = self.scale_of(index) else {
+            return Vec3::ZERO;
+        };
+        let Some(span) = light.ray_span(origin, dir, t_end) else {
+            return Vec3::ZERO;
+        };
+        self.fog
+            .integrate(origin, dir, t_end, &[span], jitter, |x| {
+                light
+                    .illuminate_fog(x, occ)
+                    .map(|il| (il.color, il.to_light))
+            })
+            * scale
+    }
+
     /// The document's `[fog]`, if any, with the lights that scatter in it
     /// (`fog = true` and `fog_scale > 0`, enabled). `light_names` are the
     /// scene's compiled lights in order (lights from mesh files scatter

@@ -170,13 +170,20 @@ struct Probe {
 }
 
 /// One point's light from one light, as [`ShadingPoints::light`] leaves
-/// it: the share of the color leaving the surface (linear RGB) and the
-/// ultraviolet arriving.
+/// it: the share of the color leaving the surface (linear RGB) apart from
+/// the fluorescent glow, the glow, and the ultraviolet arriving. The
+/// renderer lights the points with each light's unit emission (see
+/// [`crate::Scene::gains`]), so the share scales with the light's
+/// intensity · color and the glow and ultraviolet with its intensity ·
+/// ultraviolet.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PointLight {
-    /// The light's share of the surface color, linear RGB, >= 0 for
-    /// non-negative inputs.
+    /// The light's share of the surface color without the glow, linear
+    /// RGB, >= 0 for non-negative inputs.
     pub share: Vec3,
+    /// The fluorescent glow the light's ultraviolet causes
+    /// ([`Material::glow_lanes`]), linear RGB (0 without fluorescence).
+    pub glow: Vec3,
     /// The ultraviolet channel arriving (0 where unlit).
     pub ultraviolet: f32,
 }
@@ -399,6 +406,9 @@ impl ShadingPoints {
             !(close(a.share.x, b.share.x)
                 && close(a.share.y, b.share.y)
                 && close(a.share.z, b.share.z)
+                && close(a.glow.x, b.glow.x)
+                && close(a.glow.y, b.glow.y)
+                && close(a.glow.z, b.glow.z)
                 && close(a.ultraviolet, b.ultraviolet))
         };
         let mut split: Vec<SampleSurface> = Vec::new();
@@ -538,8 +548,10 @@ impl ShadingPoints {
     /// whose object `lit(object, l)` says it lights, the light arriving
     /// ([`Light::illuminate_lanes_each`], with ray-traced shadows answered
     /// by `occluder` for the point's surface) and the material's share
-    /// ([`Material::shade_lanes`], bit for bit [`Material::shade`]), into `out[l * len + point]`; every other
-    /// entry is zero. `out` is resized to `lights.len() * len`.
+    /// ([`Material::shade_lanes`] of the material without its glow, bit for
+    /// bit [`Material::shade`] of it) and glow ([`Material::glow_lanes`]),
+    /// into `out[l * len + point]`; every other entry is zero. `out` is
+    /// resized to `lights.len() * len`.
     pub fn light(
         &self,
         lights: &[Light],
@@ -551,7 +563,36 @@ impl ShadingPoints {
         let n = self.len;
         out.clear();
         out.resize(lights.len() * n, PointLight::default());
-        if n == 0 {
+        for (l, light) in lights.iter().enumerate() {
+            self.light_one(
+                light,
+                geometry,
+                occluder,
+                |object| lit(object, l),
+                &mut out[l * n..(l + 1) * n],
+            );
+        }
+    }
+
+    /// [`ShadingPoints::light`] for one light: every point whose object
+    /// `lit(object)` says the light lights gets its light in `out[point]`;
+    /// every other entry is set to zero. `out` holds [`ShadingPoints::len`]
+    /// entries.
+    ///
+    /// # Panics
+    /// If `out` has another length.
+    pub fn light_one(
+        &self,
+        light: &Light,
+        geometry: &Geometry,
+        occluder: &SceneOccluder<'_>,
+        lit: impl Fn(u32) -> bool,
+        out: &mut [PointLight],
+    ) {
+        let n = self.len;
+        assert_eq!(out.len(), n, "one entry per point");
+        out.fill(PointLight::default());
+        if n == 0 || !light.enabled {
             return;
         }
         // Each point's occluder knows its surface (shadow rays start off
@@ -559,52 +600,54 @@ impl ShadingPoints {
         let occluders: Vec<SceneOccluder<'_>> =
             self.ng.iter().map(|&ng| occluder.with_normal(ng)).collect();
         let materials = geometry.materials();
-        for (l, light) in lights.iter().enumerate() {
-            if !light.enabled {
+        for run in &self.runs {
+            if !lit(run.object) {
                 continue;
             }
-            let out = &mut out[l * n..(l + 1) * n];
-            for run in &self.runs {
-                if !lit(run.object, l) {
+            let glowing: &Material = &materials[run.material as usize];
+            let material = glowing.without_glow();
+            let glows = glowing.fluorescence != Vec3::ZERO;
+            for start in (run.start as usize..run.end as usize).step_by(LANES) {
+                let count = (run.end as usize - start).min(LANES);
+                let lanes = start..start + LANES;
+                let p = PointLanes {
+                    x: lane(&self.x, start),
+                    y: lane(&self.y, start),
+                    z: lane(&self.z, start),
+                };
+                let occ: [&SceneOccluder<'_>; LANES] =
+                    std::array::from_fn(|i| &occluders[lanes.start + i]);
+                let il = light.illuminate_lanes_each(&p, &occ);
+                let lit = il.lit & ((1u32 << count) - 1);
+                if lit == 0 {
                     continue;
                 }
-                let material: &Material = &materials[run.material as usize];
-                for start in (run.start as usize..run.end as usize).step_by(LANES) {
-                    let count = (run.end as usize - start).min(LANES);
-                    let lanes = start..start + LANES;
-                    let p = PointLanes {
-                        x: lane(&self.x, start),
-                        y: lane(&self.y, start),
-                        z: lane(&self.z, start),
+                // The material's response in lanes.
+                let n = [
+                    lane(&self.nx, start),
+                    lane(&self.ny, start),
+                    lane(&self.nz, start),
+                ];
+                let v = [
+                    lane(&self.vx, start),
+                    lane(&self.vy, start),
+                    lane(&self.vz, start),
+                ];
+                let share = material.shade_lanes(light, &il, lit, &n, &v);
+                let glow = if glows {
+                    glowing.glow_lanes(light, &il, lit, &n)
+                } else {
+                    [[0.0; LANES]; 3]
+                };
+                let mut bits = lit;
+                while bits != 0 {
+                    let i = bits.trailing_zeros() as usize;
+                    bits &= bits - 1;
+                    out[start + i] = PointLight {
+                        share: Vec3::new(share[0][i], share[1][i], share[2][i]),
+                        glow: Vec3::new(glow[0][i], glow[1][i], glow[2][i]),
+                        ultraviolet: il.ultraviolet[i],
                     };
-                    let occ: [&SceneOccluder<'_>; LANES] =
-                        std::array::from_fn(|i| &occluders[lanes.start + i]);
-                    let il = light.illuminate_lanes_each(&p, &occ);
-                    let lit = il.lit & ((1u32 << count) - 1);
-                    if lit == 0 {
-                        continue;
-                    }
-                    // The material's response in lanes.
-                    let n = [
-                        lane(&self.nx, start),
-                        lane(&self.ny, start),
-                        lane(&self.nz, start),
-                    ];
-                    let v = [
-                        lane(&self.vx, start),
-                        lane(&self.vy, start),
-                        lane(&self.vz, start),
-                    ];
-                    let share = material.shade_lanes(light, &il, lit, &n, &v);
-                    let mut bits = lit;
-                    while bits != 0 {
-                        let i = bits.trailing_zeros() as usize;
-                        bits &= bits - 1;
-                        out[start + i] = PointLight {
-                            share: Vec3::new(share[0][i], share[1][i], share[2][i]),
-                            ultraviolet: il.ultraviolet[i],
-                        };
-                    }
                 }
             }
         }
@@ -851,6 +894,7 @@ mod tests {
                 .map(|i| PointLight {
                     share: Vec3::splat(if i == merged { 0.5 } else { probe_share }),
                     ultraviolet: 0.0,
+                    ..PointLight::default()
                 })
                 .collect();
             let mut refined = ShadingPoints::default();

@@ -13,7 +13,9 @@
 //! for bit.
 
 use crate::error::RenderError;
-use crate::render::{render, Frame, RenderOptions};
+use crate::render::{
+    compose, relight_view, render_view, thread_pool, Frame, LightSums, RenderOptions, View,
+};
 use crate::scene::Scene;
 use rig::Document;
 use std::time::{Duration, Instant};
@@ -77,23 +79,55 @@ pub struct Update {
 pub struct Relighter {
     doc: Document,
     scene: Scene,
+    view: View,
     frame: Frame,
     options: RelightOptions,
+    pool: Option<rayon::ThreadPool>,
+}
+
+/// How far apart two documents are, for [`Relighter::update`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Distance {
+    /// Only the lights' side (lights, blockers, shadows, textures).
+    Lights,
+    /// The camera or the render settings too: the same scene, seen anew.
+    View,
+    /// The objects, materials or fog: a new scene.
+    Scene,
+}
+
+fn distance(old: &Document, new: &Document) -> Distance {
+    if old.path != new.path
+        || old.objects != new.objects
+        || old.materials != new.materials
+        || old.fog != new.fog
+    {
+        Distance::Scene
+    } else if old.render != new.render || old.camera != new.camera {
+        Distance::View
+    } else {
+        Distance::Lights
+    }
 }
 
 impl Relighter {
     /// Renders the first frame of `doc` and keeps what relighting needs.
     ///
     /// # Errors
-    /// As [`Scene::from_document`] and [`crate::render`].
+    /// As [`Scene::from_document`] and [`crate::render`], and
+    /// [`RenderError::Threads`] for a thread count above
+    /// [`crate::MAX_THREADS`].
     pub fn new(doc: Document, options: RelightOptions) -> Result<Self, RenderError> {
+        let pool = thread_pool(options.threads)?;
         let scene = Scene::from_document(&doc)?;
-        let frame = render(&scene, &Self::render_options(&options))?;
+        let (frame, view) = render_view(&scene, &Self::render_options(&options), true)?;
         Ok(Self {
             doc,
             scene,
+            view: view.expect("kept"),
             frame,
             options,
+            pool,
         })
     }
 
@@ -123,9 +157,12 @@ impl Relighter {
     }
 
     /// Applies an edited document: re-runs what the edit touches and
-    /// leaves [`Relighter::frame`] equal to a full render of `doc`. A
-    /// [`Change::Rerender`] first calls `on_coarse` with a coarse frame of
-    /// the full size.
+    /// leaves [`Relighter::frame`] equal to a full render of `doc`, bit
+    /// for bit. A change of the camera, an object, a material, the fog or
+    /// the render settings ([`Change::Rerender`]) first calls `on_coarse`
+    /// with a coarse frame of the full size (1/[`RelightOptions::coarse`]
+    /// of the resolution, one sample per pixel, each coarse pixel
+    /// repeated), unless `coarse` is 1.
     ///
     /// # Errors
     /// As [`Relighter::new`]; on an error the engine keeps its previous
@@ -136,16 +173,186 @@ impl Relighter {
         mut on_coarse: impl FnMut(&Frame),
     ) -> Result<Update, RenderError> {
         let start = Instant::now();
-        let _ = &mut on_coarse;
-        let scene = Scene::from_document(&doc)?;
-        let frame = render(&scene, &Self::render_options(&self.options))?;
-        self.doc = doc;
-        self.scene = scene;
-        self.frame = frame;
-        Ok(Update {
-            change: Change::Rerender,
-            time: start.elapsed(),
-            coarse_time: None,
+        match distance(&self.doc, &doc) {
+            Distance::Lights => {
+                let change = self.relight(&doc)?;
+                self.doc = doc;
+                Ok(Update {
+                    change,
+                    time: start.elapsed(),
+                    coarse_time: None,
+                })
+            }
+            d => {
+                let options = Self::render_options(&self.options);
+                let coarse = self.options.coarse;
+                let mut fresh = match d {
+                    Distance::Scene => Some(Scene::from_document(&doc)?),
+                    _ => None,
+                };
+                // A new scene, or the kept one (geometry, maps and lights)
+                // seen anew.
+                let scene = fresh.as_mut().unwrap_or(&mut self.scene);
+                let mut coarse_time = None;
+                let mut run = || {
+                    if coarse > 1 {
+                        let mut small = doc.clone();
+                        small.render.width = doc.render.width.div_ceil(coarse);
+                        small.render.height = doc.render.height.div_ceil(coarse);
+                        small.render.spp = 1;
+                        scene.set_view(&small)?;
+                        let (frame, _) = render_view(scene, &options, false)?;
+                        on_coarse(&upscale(
+                            &frame,
+                            doc.render.width,
+                            doc.render.height,
+                            coarse,
+                        ));
+                        coarse_time = Some(start.elapsed());
+                    }
+                    scene.set_view(&doc)?;
+                    render_view(scene, &options, true)
+                };
+                match run() {
+                    Ok((frame, view)) => {
+                        if let Some(scene) = fresh {
+                            self.scene = scene;
+                        }
+                        self.frame = frame;
+                        self.view = view.expect("kept");
+                        self.doc = doc;
+                        Ok(Update {
+                            change: Change::Rerender,
+                            time: start.elapsed(),
+                            coarse_time,
+                        })
+                    }
+                    Err(e) => {
+                        // The kept scene goes back to the old view.
+                        self.scene.set_view(&self.doc).ok();
+                        Err(e)
+                    }
+                }
+            }
+        }
+    }
+
+    /// The lights' side of an edit: the scene's lights rebuilt (keeping
+    /// the maps whose cameras did not move), every light that does not
+    /// repeat its old evaluation lit again over the kept points, the
+    /// layers whose gain changed recombined.
+    fn relight(&mut self, doc: &Document) -> Result<Change, RenderError> {
+        let old_names: Vec<String> = self.scene.lights().iter().map(|l| l.name.clone()).collect();
+        let old_gains = self.scene.gains().to_vec();
+        let changes = self.scene.set_lights(doc, Some(&self.doc))?;
+        let mut old_sums: Vec<Option<LightSums>> = std::mem::take(&mut self.view.sums)
+            .into_iter()
+            .map(Some)
+            .collect();
+        let mut old_layers: Vec<Option<Vec<glam::Vec3>>> = std::mem::take(&mut self.frame.lights)
+            .into_iter()
+            .map(|l| Some(l.pixels))
+            .collect();
+        let n = self.view.window.pixels();
+        let lights = self.scene.lights();
+        let mut relit = Vec::new();
+        let mut dirty = Vec::new();
+        let mut layers = Vec::with_capacity(lights.len());
+        for (i, light) in lights.iter().enumerate() {
+            let kept = changes.same_as[i].and_then(|j| Some((j, old_sums[j].take()?)));
+            let pixels = match kept {
+                Some((j, sums)) => {
+                    self.view.sums.push(sums);
+                    if old_gains[j] != self.scene.gains()[i] {
+                        dirty.push(i);
+                    }
+                    old_layers[j]
+                        .take()
+                        .unwrap_or_else(|| vec![glam::Vec3::ZERO; n])
+                }
+                None => {
+                    self.view.sums.push(LightSums::default());
+                    relit.push(i);
+                    dirty.push(i);
+                    vec![glam::Vec3::ZERO; n]
+                }
+            };
+            layers.push(crate::render::LightLayer {
+                name: light.name.clone(),
+                pixels,
+            });
+        }
+        self.frame.lights = layers;
+        if !relit.is_empty() && self.scene.settings().shading == rig::Shading::Pixel {
+            // A merged point splits by what every light does there, so
+            // pixel shading lights every light again.
+            relit = (0..lights.len()).collect();
+            dirty.clone_from(&relit);
+        }
+        let pool = self.pool.as_ref();
+        if !relit.is_empty() {
+            relight_view(&self.scene, &mut self.view, &relit, pool)?;
+        }
+        let names: Vec<String> = self.scene.lights().iter().map(|l| l.name.clone()).collect();
+        let same_set = names == old_names;
+        if dirty.is_empty() && same_set {
+            return Ok(Change::Nothing);
+        }
+        let (frame, view, gains) = (&mut self.frame, &self.view, self.scene.gains());
+        crate::render::in_pool(pool, || {
+            compose(frame, &view.sums, gains, &view.view, Some(&dirty))
+        });
+        Ok(if relit.is_empty() {
+            Change::Recombine
+        } else {
+            Change::Lights {
+                lights: relit.iter().map(|&i| names[i].clone()).collect(),
+                maps: changes.maps,
+            }
         })
+    }
+}
+
+/// `frame` (rendered at 1/`factor` of `width` × `height`) at full size,
+/// each pixel repeated over its `factor` × `factor` block.
+fn upscale(frame: &Frame, width: u32, height: u32, factor: u32) -> Frame {
+    let (w, h) = (width as usize, height as usize);
+    let sw = frame.window.width() as usize;
+    let f = factor as usize;
+    let at = |i: usize| {
+        let (x, y) = (i % w, i / w);
+        (y / f).min(frame.window.height() as usize - 1) * sw + (x / f).min(sw - 1)
+    };
+    fn map<T: Copy>(n: usize, src: &[T], at: impl Fn(usize) -> usize) -> Vec<T> {
+        if src.is_empty() {
+            return Vec::new();
+        }
+        (0..n).map(|i| src[at(i)]).collect()
+    }
+    let n = w * h;
+    Frame {
+        width,
+        height,
+        window: crate::Window {
+            x0: 0,
+            y0: 0,
+            x1: width,
+            y1: height,
+        },
+        beauty: map(n, &frame.beauty, at),
+        lights: frame
+            .lights
+            .iter()
+            .map(|l| crate::render::LightLayer {
+                name: l.name.clone(),
+                pixels: map(n, &l.pixels, at),
+            })
+            .collect(),
+        depth: map(n, &frame.depth, at),
+        normal: map(n, &frame.normal, at),
+        id: map(n, &frame.id, at),
+        ultraviolet: map(n, &frame.ultraviolet, at),
+        fog: map(n, &frame.fog, at),
+        stats: frame.stats,
     }
 }

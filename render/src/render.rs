@@ -6,7 +6,7 @@ use crate::geometry::Geometry;
 use crate::packet::PacketRay;
 use crate::points::{PointLight, SampleSurface, ShadingPoints, NO_POINT};
 use crate::sample::{pixel_seed, Filter, Pattern};
-use crate::scene::{Hit, Scene};
+use crate::scene::{Gain, Hit, Scene};
 use crate::shadow::SceneOccluder;
 use crate::visible::{Primary, Visibility, NO_TRIANGLE};
 use crate::window::Window;
@@ -126,38 +126,26 @@ pub struct Frame {
     pub stats: RenderStats,
 }
 
-/// One tile's output, row-major over the tile.
-struct Tile {
-    window: Window,
-    /// Camera rays of this tile that went through the BVH.
-    bvh_rays: u64,
-    /// Shading points of this tile.
-    points: u64,
-    beauty: Vec<[f32; 4]>,
-    lights: Vec<Vec<Vec3>>,
-    depth: Vec<f32>,
-    normal: Vec<Vec3>,
-    id: Vec<f32>,
-    ultraviolet: Vec<f32>,
-    fog: Vec<Vec3>,
-}
-
 /// Renders the scene at its settings' size and samples.
 ///
 /// Deterministic: a pixel's value depends only on the scene and the pixel's
 /// coordinates in the full image, never on the thread count, the tile order
 /// or the crop window.
 pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderError> {
+    render_view(scene, options, false).map(|(frame, _)| frame)
+}
+
+/// The window a render covers: the crop, checked, or the whole image.
+fn render_window(scene: &Scene, crop: Option<Window>) -> Result<Window, RenderError> {
     let settings = scene.settings();
-    crate::scene::check_settings(settings, scene.file())?;
     let (width, height) = (settings.width, settings.height);
-    let window = match options.crop {
-        None => Window {
+    match crop {
+        None => Ok(Window {
             x0: 0,
             y0: 0,
             x1: width,
             y1: height,
-        },
+        }),
         Some(w) => {
             let what = if w.x0 >= w.x1 || w.y0 >= w.y1 {
                 Some("the window is empty")
@@ -166,8 +154,8 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
             } else {
                 None
             };
-            if let Some(what) = what {
-                return Err(RenderError::Crop {
+            match what {
+                Some(what) => Err(RenderError::Crop {
                     x0: w.x0,
                     y0: w.y0,
                     x1: w.x1,
@@ -175,39 +163,276 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
                     width,
                     height,
                     what: what.into(),
-                });
+                }),
+                None => Ok(w),
             }
-            w
         }
+    }
+}
+
+/// A pool of its own for an explicit thread count; `None` (rayon's global
+/// pool, one thread per core, already running) for 0.
+pub(crate) fn thread_pool(threads: usize) -> Result<Option<rayon::ThreadPool>, RenderError> {
+    match threads {
+        0 => Ok(None),
+        n if n > MAX_THREADS => Err(RenderError::Threads {
+            threads: n,
+            message: format!("at most {MAX_THREADS}"),
+        }),
+        n => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .map(Some)
+            .map_err(|e| RenderError::Threads {
+                threads: n,
+                message: e.to_string(),
+            }),
+    }
+}
+
+/// Runs `f` in `pool`, or in rayon's global pool.
+pub(crate) fn in_pool<T: Send>(
+    pool: Option<&rayon::ThreadPool>,
+    f: impl FnOnce() -> T + Send,
+) -> T {
+    match pool {
+        Some(pool) => pool.install(f),
+        None => f(),
+    }
+}
+
+/// One light's per-pixel sums over a window (row-major), each already
+/// divided by its pixel's total filter weight: what the light's layer is
+/// made of before its [`Gain`]. The renderer keeps them so that a change
+/// of gain recombines them ([`compose`]) and a change of one light
+/// re-lights only its own.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct LightSums {
+    /// Σ w · transmittance · share (the surface light at unit emission).
+    pub color: Vec<Vec3>,
+    /// Σ w · transmittance · glow; empty when no material fluoresces.
+    pub glow: Vec<Vec3>,
+    /// Σ w · the light's fog at unit emission; empty when the light does
+    /// not scatter.
+    pub fog: Vec<Vec3>,
+    /// Σ w · ultraviolet arriving at the surface.
+    pub uv: Vec<f32>,
+}
+
+impl LightSums {
+    fn new(n: usize, glow: bool, fog: bool) -> Self {
+        Self {
+            color: vec![Vec3::ZERO; n],
+            glow: if glow {
+                vec![Vec3::ZERO; n]
+            } else {
+                Vec::new()
+            },
+            fog: if fog { vec![Vec3::ZERO; n] } else { Vec::new() },
+            uv: vec![0.0; n],
+        }
+    }
+
+    /// The layer at pixel `i` under `gain`, and its fog part.
+    #[inline]
+    fn layer(&self, i: usize, gain: &Gain) -> (Vec3, Vec3) {
+        let mut surface = gain.color * self.color[i];
+        if !self.glow.is_empty() {
+            surface += gain.ultraviolet * self.glow[i];
+        }
+        if self.fog.is_empty() {
+            (surface, Vec3::ZERO)
+        } else {
+            let fog = gain.color * self.fog[i];
+            (surface + fog, fog)
+        }
+    }
+
+    /// Copies `tile`'s sums (over `tile_window`) into these (over
+    /// `window`).
+    fn place(&mut self, window: Window, tile_window: Window, tile: &LightSums) {
+        let tw = tile_window.width() as usize;
+        for row in 0..tile_window.height() as usize {
+            let src = row * tw..(row + 1) * tw;
+            let start = (tile_window.y0 - window.y0) as usize * window.width() as usize
+                + row * window.width() as usize
+                + (tile_window.x0 - window.x0) as usize;
+            let dst = start..start + tw;
+            self.color[dst.clone()].copy_from_slice(&tile.color[src.clone()]);
+            if !self.glow.is_empty() {
+                self.glow[dst.clone()].copy_from_slice(&tile.glow[src.clone()]);
+            }
+            if !self.fog.is_empty() {
+                self.fog[dst.clone()].copy_from_slice(&tile.fog[src.clone()]);
+            }
+            self.uv[dst].copy_from_slice(&tile.uv[src]);
+        }
+    }
+}
+
+/// What the camera alone decides per pixel, over a window (row-major).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ViewSums {
+    /// The weighted fraction of samples that hit.
+    alpha: Vec<f32>,
+    /// Σ w · background over the samples that miss, divided by Σ w.
+    background: Vec<Vec3>,
+    depth: Vec<f32>,
+    normal: Vec<Vec3>,
+    id: Vec<f32>,
+}
+
+impl ViewSums {
+    fn with_capacity(n: usize) -> Self {
+        Self {
+            alpha: Vec::with_capacity(n),
+            background: Vec::with_capacity(n),
+            depth: Vec::with_capacity(n),
+            normal: Vec::with_capacity(n),
+            id: Vec::with_capacity(n),
+        }
+    }
+}
+
+/// The frame's layers, beauty, fog and ultraviolet at pixel `i` from the
+/// lights' sums and gains: each light's layer is its gain times its sums
+/// (color, glow, fog: [`LightSums::layer`]); the beauty is the layers
+/// summed in light order plus the background; the `fog` AOV the lights'
+/// fog parts summed in order; the ultraviolet Σ gain · uv in order. The one
+/// place a pixel is put together, for renders and relighting alike.
+#[inline]
+fn compose_pixel(
+    i: usize,
+    sums: &[LightSums],
+    gains: &[Gain],
+    view: &ViewSums,
+) -> ([f32; 4], Vec3, f32) {
+    let mut beauty = Vec3::ZERO;
+    let mut fog = Vec3::ZERO;
+    let mut uv = 0.0;
+    for (s, g) in sums.iter().zip(gains) {
+        let (layer, f) = s.layer(i, g);
+        beauty += layer;
+        if !s.fog.is_empty() {
+            fog += f;
+        }
+        uv += g.ultraviolet * s.uv[i];
+    }
+    beauty += view.background[i];
+    ([beauty.x, beauty.y, beauty.z, view.alpha[i]], fog, uv)
+}
+
+/// Fills `frame`'s beauty, layers (those in `layers`, by index; all with
+/// `None`), fog and ultraviolet from the sums, rows in parallel.
+pub(crate) fn compose(
+    frame: &mut Frame,
+    sums: &[LightSums],
+    gains: &[Gain],
+    view: &ViewSums,
+    layers: Option<&[usize]>,
+) {
+    let width = frame.window.width() as usize;
+    let all: Vec<usize> = (0..sums.len()).collect();
+    let layers = layers.unwrap_or(&all);
+    // The layers being rewritten, each split into rows.
+    let mut rows: Vec<Vec<&mut [Vec3]>> = (0..frame.window.height() as usize)
+        .map(|_| Vec::with_capacity(layers.len()))
+        .collect();
+    let mut chosen: Vec<&mut LightLayer> = frame
+        .lights
+        .iter_mut()
+        .enumerate()
+        .filter(|(l, _)| layers.contains(l))
+        .map(|(_, layer)| layer)
+        .collect();
+    for layer in &mut chosen {
+        for (row, chunk) in rows.iter_mut().zip(layer.pixels.chunks_mut(width)) {
+            row.push(chunk);
+        }
+    }
+    let has_fog = !frame.fog.is_empty();
+    let mut fog_rows: Vec<Option<&mut [Vec3]>> = if has_fog {
+        frame.fog.chunks_mut(width).map(Some).collect()
+    } else {
+        (0..frame.window.height()).map(|_| None).collect()
     };
+    frame
+        .beauty
+        .par_chunks_mut(width)
+        .zip(frame.ultraviolet.par_chunks_mut(width))
+        .zip(rows.par_iter_mut())
+        .zip(fog_rows.par_iter_mut())
+        .enumerate()
+        .for_each(|(y, (((beauty, uv), layer_rows), fog_row))| {
+            for x in 0..width {
+                let i = y * width + x;
+                let (b, f, u) = compose_pixel(i, sums, gains, view);
+                beauty[x] = b;
+                uv[x] = u;
+                if let Some(fog) = fog_row.as_deref_mut() {
+                    fog[x] = f;
+                }
+                for (row, &l) in layer_rows.iter_mut().zip(layers) {
+                    row[x] = sums[l].layer(i, &gains[l]).0;
+                }
+            }
+        });
+}
+
+/// What a render keeps for relighting ([`crate::Relighter`]): each tile's
+/// strips with their shading points, each light's sums and the camera's,
+/// over the render window.
+pub(crate) struct View {
+    pub window: Window,
+    pub tiles: Vec<Window>,
+    /// Per tile, its strips.
+    pub strips: Vec<Vec<Strip>>,
+    /// Per light (scene order), its sums over the window.
+    pub sums: Vec<LightSums>,
+    pub view: ViewSums,
+}
+
+/// One strip of a tile as the lights see it: its samples' filter
+/// offsets and weights, their shading points, and what the fog needs.
+#[derive(Default)]
+pub(crate) struct Strip {
+    window: Window,
+    /// Each sample's offset from its pixel's centre, pixels.
+    offsets: Vec<(f32, f32)>,
+    /// Each sample's filter weight.
+    weights: Vec<f32>,
+    /// Each sample's hit distance (NaN on a miss).
+    t: Vec<f32>,
+    /// With fog: each sample's transmittance to its hit (1 on a miss), and
+    /// where its march ends.
+    transmittance: Vec<f32>,
+    t_end: Vec<f32>,
+    /// Each sample's shading point, or [`NO_POINT`] (pixel shading: before
+    /// refinement).
+    point_of: Vec<u32>,
+    points: ShadingPoints,
+    /// Pixel shading: each sample's surface (the refinement needs it).
+    surfaces: Vec<SampleSurface>,
+}
+
+/// Renders `scene` into a frame, and with `keep` also returns what
+/// relighting needs.
+pub(crate) fn render_view(
+    scene: &Scene,
+    options: &RenderOptions,
+    keep: bool,
+) -> Result<(Frame, Option<View>), RenderError> {
+    let settings = scene.settings();
+    crate::scene::check_settings(settings, scene.file())?;
+    let (width, height) = (settings.width, settings.height);
+    let window = render_window(scene, options.crop)?;
     let camera =
         Camera::new(scene.camera(), width, height).map_err(|what| RenderError::Camera {
             file: scene.file().to_string(),
             what,
         })?;
-
     let tiles = window.tiles();
-
-    // A pool of its own for an explicit thread count; rayon's global pool
-    // (one thread per core, already running) for 0.
-    let pool = match options.threads {
-        0 => None,
-        n if n > MAX_THREADS => {
-            return Err(RenderError::Threads {
-                threads: n,
-                message: format!("at most {MAX_THREADS}"),
-            })
-        }
-        n => Some(
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|e| RenderError::Threads {
-                    threads: n,
-                    message: e.to_string(),
-                })?,
-        ),
-    };
+    let pool = thread_pool(options.threads)?;
     let threads = pool
         .as_ref()
         .map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
@@ -227,55 +452,50 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
     let filter = Filter::new(settings.filter);
     let start = Instant::now();
     let mut visibility_setup = Duration::ZERO;
-    let mut work = || -> Vec<Tile> {
+    let work = || -> Vec<Tile> {
         // Primary visibility is part of the render (and of its time).
         let primary = (settings.visibility == Visibility::Raster
             && scene.geometry().triangle_count() > 0)
             .then(|| Primary::new(scene, &camera, window, filter.radius()));
         visibility_setup = start.elapsed();
-        let ctx = Context {
-            scene,
-            camera,
-            filter,
-            spp: settings.spp,
-            background: settings.background,
-            primary,
-            shading: settings.shading,
-            lit_by: scene
-                .objects()
-                .iter()
-                .map(|o| {
-                    let mut lit = vec![false; scene.lights().len()];
-                    for &l in &o.lights {
-                        lit[l as usize] = true;
-                    }
-                    lit
-                })
-                .collect(),
-        };
+        let ctx = Context::new(scene, camera, filter, primary);
         tiles
             .par_iter()
             .enumerate()
             .map_init(
                 || ctx.buffers(),
                 |buffers, (i, t)| {
-                    let tile = ctx.render_tile(i, *t, buffers);
+                    let tile = ctx.render_tile(i, *t, buffers, keep);
                     bar.inc(1);
                     tile
                 },
             )
             .collect()
     };
-    let rendered = match &pool {
-        Some(pool) => pool.install(work),
-        None => work(),
-    };
+    let rendered = in_pool(pool.as_ref(), work);
     let time = start.elapsed();
     bar.finish_and_clear();
 
-    // Gather the tiles into the window's buffers.
+    // Gather the tiles' sums into the window's, then put the frame
+    // together.
     let n = window.pixels();
     let nl = scene.lights().len();
+    let glow = scene
+        .geometry()
+        .materials()
+        .iter()
+        .any(|m| m.fluorescence != Vec3::ZERO);
+    let fog_of = |l: usize| scene.fog().is_some_and(|f| f.scale_of(l).is_some());
+    let mut sums: Vec<LightSums> = (0..nl)
+        .map(|l| LightSums::new(n, glow, fog_of(l)))
+        .collect();
+    let mut view = ViewSums {
+        alpha: vec![0.0; n],
+        background: vec![Vec3::ZERO; n],
+        depth: vec![f32::INFINITY; n],
+        normal: vec![Vec3::ZERO; n],
+        id: vec![-1.0; n],
+    };
     let mut frame = Frame {
         width,
         height,
@@ -289,9 +509,9 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
                 pixels: vec![Vec3::ZERO; n],
             })
             .collect(),
-        depth: vec![f32::INFINITY; n],
-        normal: vec![Vec3::ZERO; n],
-        id: vec![-1.0; n],
+        depth: Vec::new(),
+        normal: Vec::new(),
+        id: Vec::new(),
         ultraviolet: vec![0.0; n],
         fog: if scene.fog().is_some() {
             vec![Vec3::ZERO; n]
@@ -308,28 +528,112 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
             threads,
         },
     };
+    let mut strips = Vec::with_capacity(if keep { rendered.len() } else { 0 });
     for tile in rendered {
+        for (l, s) in tile.sums.iter().enumerate() {
+            sums[l].place(window, tile.window, s);
+        }
         let tw = tile.window.width() as usize;
         for row in 0..tile.window.height() as usize {
             let src = row * tw..(row + 1) * tw;
-            let dst_start = (tile.window.y0 - window.y0) as usize * window.width() as usize
+            let start = (tile.window.y0 - window.y0) as usize * window.width() as usize
                 + row * window.width() as usize
                 + (tile.window.x0 - window.x0) as usize;
-            let dst = dst_start..dst_start + tw;
-            frame.beauty[dst.clone()].copy_from_slice(&tile.beauty[src.clone()]);
-            for l in 0..nl {
-                frame.lights[l].pixels[dst.clone()].copy_from_slice(&tile.lights[l][src.clone()]);
-            }
-            frame.depth[dst.clone()].copy_from_slice(&tile.depth[src.clone()]);
-            frame.normal[dst.clone()].copy_from_slice(&tile.normal[src.clone()]);
-            frame.id[dst.clone()].copy_from_slice(&tile.id[src.clone()]);
-            if !frame.fog.is_empty() {
-                frame.fog[dst.clone()].copy_from_slice(&tile.fog[src.clone()]);
-            }
-            frame.ultraviolet[dst].copy_from_slice(&tile.ultraviolet[src]);
+            let dst = start..start + tw;
+            view.alpha[dst.clone()].copy_from_slice(&tile.view.alpha[src.clone()]);
+            view.background[dst.clone()].copy_from_slice(&tile.view.background[src.clone()]);
+            view.depth[dst.clone()].copy_from_slice(&tile.view.depth[src.clone()]);
+            view.normal[dst.clone()].copy_from_slice(&tile.view.normal[src.clone()]);
+            view.id[dst].copy_from_slice(&tile.view.id[src]);
+        }
+        if keep {
+            strips.push(tile.strips);
         }
     }
-    Ok(frame)
+    in_pool(pool.as_ref(), || {
+        compose(&mut frame, &sums, scene.gains(), &view, None);
+    });
+    frame.depth.clone_from(&view.depth);
+    frame.normal.clone_from(&view.normal);
+    frame.id.clone_from(&view.id);
+    let kept = keep.then_some(View {
+        window,
+        tiles,
+        strips,
+        sums,
+        view,
+    });
+    Ok((frame, kept))
+}
+
+/// Lights `lights` (indices into the scene's lights) again over the kept
+/// view and replaces their sums. With pixel shading every light is lit
+/// again (a merged point splits by what all the lights do there).
+pub(crate) fn relight_view(
+    scene: &Scene,
+    view: &mut View,
+    lights: &[usize],
+    pool: Option<&rayon::ThreadPool>,
+) -> Result<(), RenderError> {
+    let settings = scene.settings();
+    let camera = Camera::new(scene.camera(), settings.width, settings.height).map_err(|what| {
+        RenderError::Camera {
+            file: scene.file().to_string(),
+            what,
+        }
+    })?;
+    let all: Vec<usize> = (0..scene.lights().len()).collect();
+    let lights = if settings.shading == Shading::Pixel {
+        &all[..]
+    } else {
+        lights
+    };
+    let filter = Filter::new(settings.filter);
+    let ctx = Context::new(scene, camera, filter, None);
+    let window = view.window;
+    let n = window.pixels();
+    let glow = scene
+        .geometry()
+        .materials()
+        .iter()
+        .any(|m| m.fluorescence != Vec3::ZERO);
+    let tiles = &view.tiles;
+    let strips = &view.strips;
+    let rendered: Vec<Vec<LightSums>> = in_pool(pool, || {
+        tiles
+            .par_iter()
+            .zip(strips.par_iter())
+            .map_init(
+                || ctx.buffers(),
+                |b, (tile, strips)| ctx.relight_tile(*tile, strips, lights, b),
+            )
+            .collect()
+    });
+    for (k, &l) in lights.iter().enumerate() {
+        let fog = scene.fog().is_some_and(|f| f.scale_of(l).is_some());
+        let mut sums = LightSums::new(n, glow, fog);
+        for (tile, tile_sums) in view.tiles.iter().zip(&rendered) {
+            sums.place(window, *tile, &tile_sums[k]);
+        }
+        if l < view.sums.len() {
+            view.sums[l] = sums;
+        }
+    }
+    Ok(())
+}
+
+/// One tile's output.
+struct Tile {
+    window: Window,
+    /// Camera rays of this tile that went through the BVH.
+    bvh_rays: u64,
+    /// Shading points of this tile.
+    points: u64,
+    /// Per light, its sums over the tile.
+    sums: Vec<LightSums>,
+    view: ViewSums,
+    /// The strips, when kept for relighting.
+    strips: Vec<Strip>,
 }
 
 /// Everything a worker needs, shared read-only.
@@ -345,6 +649,8 @@ struct Context<'a> {
     shading: Shading,
     /// Per object (document order), per light: whether the light lights it.
     lit_by: Vec<Vec<bool>>,
+    /// Whether some material fluoresces (the sums keep the glow apart).
+    glow: bool,
 }
 
 /// Calls `f` with every sample's continuous image position in `strip`, in
@@ -364,13 +670,9 @@ fn each_position(strip: Window, spp: usize, offsets: &[(f32, f32)], mut f: impl 
     }
 }
 
-/// A strip's buffers, reused from strip to strip of a tile.
+/// A worker's scratch buffers, reused from strip to strip.
 #[derive(Default)]
 struct Buffers {
-    /// Each sample's offset from its pixel's centre, pixels.
-    offsets: Vec<(f32, f32)>,
-    /// Each sample's filter weight.
-    weights: Vec<f32>,
     /// Raster: sample positions, proposed triangles, depth keys.
     xs: Vec<f32>,
     ys: Vec<f32>,
@@ -382,150 +684,407 @@ struct Buffers {
     hits: Vec<Option<Hit>>,
     /// Each sample's surface.
     surfaces: Vec<SampleSurface>,
-    /// Each sample's shading point, or [`NO_POINT`].
-    point_of: Vec<u32>,
-    points: ShadingPoints,
-    /// Each point's light per light (light-major).
+    /// Each point's light per light (light-major), pixel shading.
     lit: Vec<PointLight>,
-    /// Pixel shading: the samples of merged points that split.
+    /// One light's light per point, sample shading.
+    lit_one: Vec<PointLight>,
+    /// Pixel shading: each sample's point after refinement, the samples of
+    /// merged points that split, and their light per light.
+    point_of: Vec<u32>,
     refined: ShadingPoints,
-    /// Their light per light.
     lit_refined: Vec<PointLight>,
-    /// One sample's share per light.
-    shares: Vec<Vec3>,
-    /// One pixel's sums per light.
-    sums: Vec<Vec3>,
+    /// A strip being rendered (when strips are not kept).
+    strip: Strip,
 }
 
-impl Context<'_> {
+impl<'a> Context<'a> {
+    fn new(scene: &'a Scene, camera: Camera, filter: Filter, primary: Option<Primary>) -> Self {
+        let settings = scene.settings();
+        Context {
+            scene,
+            camera,
+            filter,
+            spp: settings.spp,
+            background: settings.background,
+            primary,
+            shading: settings.shading,
+            lit_by: scene
+                .objects()
+                .iter()
+                .map(|o| {
+                    let mut lit = vec![false; scene.lights().len()];
+                    for &l in &o.lights {
+                        lit[l as usize] = true;
+                    }
+                    lit
+                })
+                .collect(),
+            glow: scene
+                .geometry()
+                .materials()
+                .iter()
+                .any(|m| m.fluorescence != Vec3::ZERO),
+        }
+    }
+
     /// A worker's buffers, reused from tile to tile.
     fn buffers(&self) -> Buffers {
-        let nl = self.scene.lights().len();
-        Buffers {
-            shares: vec![Vec3::ZERO; nl],
-            sums: vec![Vec3::ZERO; nl],
-            ..Buffers::default()
-        }
+        Buffers::default()
+    }
+
+    /// Whether light `l` scatters in the fog.
+    fn fogs(&self, l: usize) -> bool {
+        self.scene.fog().is_some_and(|f| f.scale_of(l).is_some())
+    }
+
+    /// The tile in strips of whole rows holding at most STRIP_SAMPLES
+    /// samples (the whole tile up to 64 spp), so that the per-sample
+    /// buffers and the shading points stay small at any spp; each strip is
+    /// rasterized against the tile's triangles, which gives the same
+    /// proposals as the whole tile would.
+    fn strips_of(&self, window: Window) -> impl Iterator<Item = Window> {
+        let spp = self.spp as usize;
+        let rows = (STRIP_SAMPLES / (window.width() as usize * spp)).max(1) as u32;
+        (window.y0..window.y1)
+            .step_by(rows as usize)
+            .map(move |y0| Window {
+                y0,
+                y1: (y0 + rows).min(window.y1),
+                ..window
+            })
     }
 
     // Out of line: profiles collect from it (`--toggle-collect`).
     #[inline(never)]
-    fn render_tile(&self, index: usize, window: Window, buffers: &mut Buffers) -> Tile {
+    fn render_tile(&self, index: usize, window: Window, b: &mut Buffers, keep: bool) -> Tile {
         let n = window.pixels();
         let nl = self.scene.lights().len();
         let mut tile = Tile {
             window,
             bvh_rays: 0,
             points: 0,
-            beauty: Vec::with_capacity(n),
-            lights: vec![Vec::with_capacity(n); nl],
-            depth: Vec::with_capacity(n),
-            normal: Vec::with_capacity(n),
-            id: Vec::with_capacity(n),
-            ultraviolet: Vec::with_capacity(n),
-            fog: Vec::with_capacity(n),
+            sums: (0..nl)
+                .map(|l| LightSums {
+                    color: Vec::with_capacity(n),
+                    glow: Vec::with_capacity(if self.glow { n } else { 0 }),
+                    fog: Vec::with_capacity(if self.fogs(l) { n } else { 0 }),
+                    uv: Vec::with_capacity(n),
+                })
+                .collect(),
+            view: ViewSums::with_capacity(n),
+            strips: Vec::new(),
         };
-        // The tile in strips of whole rows holding at most STRIP_SAMPLES
-        // samples (the whole tile up to 64 spp), so that the per-sample
-        // buffers and the shading points stay small at any spp; each strip
-        // is rasterized against the tile's triangles, which gives the same
-        // proposals as the whole tile would.
-        let spp = self.spp as usize;
-        let rows = (STRIP_SAMPLES / (window.width() as usize * spp)).max(1) as u32;
-        for y0 in (window.y0..window.y1).step_by(rows as usize) {
-            let strip = Window {
-                y0,
-                y1: (y0 + rows).min(window.y1),
-                ..window
+        let all: Vec<usize> = (0..nl).collect();
+        for strip_window in self.strips_of(window) {
+            let mut strip = if keep {
+                Strip::default()
+            } else {
+                std::mem::take(&mut b.strip)
             };
-            self.render_strip(index, strip, buffers, &mut tile);
+            self.prepare_strip(index, strip_window, &mut strip, b, &mut tile.bvh_rays);
+            self.resolve_view(&strip, &b.surfaces, &mut tile.view);
+            tile.points += self.light_strip(&strip, &all, b, &mut tile.sums);
+            if keep {
+                tile.strips.push(strip);
+            } else {
+                b.strip = strip;
+            }
         }
         tile
     }
 
-    /// Renders the rows of `strip` (part of tile `index`) into `tile` in
-    /// the four passes: visibility, shading points, lights, resolve.
-    fn render_strip(&self, index: usize, strip: Window, b: &mut Buffers, tile: &mut Tile) {
+    /// [`Context::render_tile`]'s lights pass again, over kept strips, for
+    /// `lights` only: their sums over the tile, in the order of `lights`.
+    fn relight_tile(
+        &self,
+        window: Window,
+        strips: &[Strip],
+        lights: &[usize],
+        b: &mut Buffers,
+    ) -> Vec<LightSums> {
+        let n = window.pixels();
+        let mut sums: Vec<LightSums> = lights
+            .iter()
+            .map(|&l| LightSums {
+                color: Vec::with_capacity(n),
+                glow: Vec::with_capacity(if self.glow { n } else { 0 }),
+                fog: Vec::with_capacity(if self.fogs(l) { n } else { 0 }),
+                uv: Vec::with_capacity(n),
+            })
+            .collect();
+        for strip in strips {
+            self.light_strip(strip, lights, b, &mut sums);
+        }
+        sums
+    }
+
+    /// Passes 1 and 2 for the rows of `strip` (part of tile `index`):
+    /// each sample's offset, weight and hit (visibility), its surface, and
+    /// the shading points; with fog, each sample's transmittance and the
+    /// end of its march.
+    fn prepare_strip(
+        &self,
+        index: usize,
+        window: Window,
+        strip: &mut Strip,
+        b: &mut Buffers,
+        bvh_rays: &mut u64,
+    ) {
         // Every sample's offset from its pixel's centre, laid out pixel by
         // pixel (row-major) and sample by sample: the same positions feed
         // the raster, the shading and the filter, in either visibility
         // mode.
+        strip.window = window;
         let spp = self.spp as usize;
         let r = self.filter.radius();
-        b.offsets.clear();
-        for y in strip.y0..strip.y1 {
-            for x in strip.x0..strip.x1 {
+        strip.offsets.clear();
+        for y in window.y0..window.y1 {
+            for x in window.x0..window.x1 {
                 let pattern = Pattern::new(self.spp, pixel_seed(x, y));
                 for s in 0..self.spp {
                     let (u, v) = pattern.sample(s);
-                    b.offsets.push(((2.0 * u - 1.0) * r, (2.0 * v - 1.0) * r));
+                    strip
+                        .offsets
+                        .push(((2.0 * u - 1.0) * r, (2.0 * v - 1.0) * r));
                 }
             }
         }
-        b.weights.clear();
-        b.weights
-            .extend(b.offsets.iter().map(|&(dx, dy)| self.filter.weight(dx, dy)));
+        strip.weights.clear();
+        strip.weights.extend(
+            strip
+                .offsets
+                .iter()
+                .map(|&(dx, dy)| self.filter.weight(dx, dy)),
+        );
 
         // 1. Visibility: each sample's hit.
-        self.visibility(index, strip, b, &mut tile.bvh_rays);
+        self.visibility(index, window, &strip.offsets, b, bvh_rays);
 
         // Each sample's surface: position, face-forwarded normals, object
-        // and material.
+        // and material; with fog, its transmittance and march end.
         b.surfaces.clear();
+        strip.t.clear();
+        strip.transmittance.clear();
+        strip.t_end.clear();
         let geometry = self.scene.geometry();
+        let fog = self.scene.fog();
         let mut k = 0;
-        each_position(strip, spp, &b.offsets, |px, py| {
+        each_position(window, spp, &strip.offsets, |px, py| {
+            let ray = self.camera.ray(px, py);
             let surface = match b.hits[k] {
                 None => SampleSurface::MISS,
-                Some(hit) => {
-                    let ray = self.camera.ray(px, py);
-                    surface_at(geometry, &hit, ray.origin, ray.direction)
-                }
+                Some(hit) => surface_at(geometry, &hit, ray.origin, ray.direction),
             };
+            strip.t.push(if surface.is_hit() {
+                surface.t
+            } else {
+                f32::NAN
+            });
+            if let Some(f) = fog {
+                if surface.is_hit() {
+                    strip
+                        .transmittance
+                        .push(f.transmittance(ray.origin, ray.direction, surface.t));
+                    strip.t_end.push(surface.t);
+                } else {
+                    strip.transmittance.push(1.0);
+                    strip
+                        .t_end
+                        .push(geometry.exit_distance(ray.origin, ray.direction));
+                }
+            }
             b.surfaces.push(surface);
             k += 1;
         });
 
         // 2. Shading points.
-        b.points.build(
+        strip.points.build(
             self.shading,
             spp,
             &b.surfaces,
-            &b.weights,
-            &b.offsets,
-            &mut b.point_of,
+            &strip.weights,
+            &strip.offsets,
+            &mut strip.point_of,
         );
-
-        tile.points += b.points.len() as u64;
-
-        // 3. Lights, over the points.
-        let scene = self.scene;
-        let occ = SceneOccluder::new(scene, scene.shadows());
-        let lit = |object: u32, l: usize| self.lit_by[object as usize][l];
-        b.points
-            .light(scene.lights(), geometry, &occ, lit, &mut b.lit);
-        // Pixel shading: merged points whose light varies across the pixel
-        // split into their samples, lit in turn.
-        b.refined.clear();
+        strip.surfaces.clear();
         if self.shading == Shading::Pixel {
-            b.points.refine(
-                scene.lights().len(),
+            strip.surfaces.extend_from_slice(&b.surfaces);
+        }
+    }
+
+    /// Pass 3 and the lights' part of pass 4 for `lights` over a prepared
+    /// strip: each light over the points it lights, then each pixel's
+    /// samples through the filter into that light's sums (`sums[k]` for
+    /// `lights[k]`, appended row by row). Returns the points lit.
+    fn light_strip(
+        &self,
+        strip: &Strip,
+        lights: &[usize],
+        b: &mut Buffers,
+        sums: &mut [LightSums],
+    ) -> u64 {
+        let scene = self.scene;
+        let geometry = scene.geometry();
+        let occ = SceneOccluder::new(scene, scene.shadows());
+        let units = scene.unit_lights();
+        let np = strip.points.len();
+        if self.shading == Shading::Pixel {
+            // Pixel shading: every light over the merged points; those
+            // whose light varies across the pixel split into their
+            // samples, lit in turn.
+            let lit = |object: u32, l: usize| self.lit_by[object as usize][l];
+            strip.points.light(units, geometry, &occ, lit, &mut b.lit);
+            b.point_of.clone_from(&strip.point_of);
+            strip.points.refine(
+                units.len(),
                 &b.lit,
-                &b.surfaces,
+                &strip.surfaces,
                 &mut b.point_of,
                 &mut b.refined,
             );
             b.refined
-                .light(scene.lights(), geometry, &occ, lit, &mut b.lit_refined);
-            tile.points += b.refined.len() as u64;
+                .light(units, geometry, &occ, lit, &mut b.lit_refined);
+            let nr = b.refined.len();
+            for (k, &l) in lights.iter().enumerate() {
+                let merged = &b.lit[l * np..(l + 1) * np];
+                let refined = &b.lit_refined[l * nr..(l + 1) * nr];
+                self.resolve_light(strip, &b.point_of, l, merged, refined, &mut sums[k]);
+            }
+            (np + nr) as u64
+        } else {
+            for (k, &l) in lights.iter().enumerate() {
+                b.lit_one.clear();
+                b.lit_one.resize(np, PointLight::default());
+                let lit = |object: u32| self.lit_by[object as usize][l];
+                strip
+                    .points
+                    .light_one(&units[l], geometry, &occ, lit, &mut b.lit_one);
+                self.resolve_light(strip, &strip.point_of, l, &b.lit_one, &[], &mut sums[k]);
+            }
+            np as u64
         }
+    }
 
-        // 4. Resolve, pixel by pixel.
+    /// Pass 4 for light `l` over a strip: each pixel's samples take their
+    /// point's light (`merged[p]`, or `refined[p - merged.len()]`), dimmed
+    /// by the fog's transmittance along their ray, plus the light's fog
+    /// along it, through the filter into `sums` (one value per pixel,
+    /// appended).
+    fn resolve_light(
+        &self,
+        strip: &Strip,
+        point_of: &[u32],
+        l: usize,
+        merged: &[PointLight],
+        refined: &[PointLight],
+        sums: &mut LightSums,
+    ) {
+        let scene = self.scene;
+        let np = merged.len();
+        let fog = scene.fog().filter(|f| f.scale_of(l).is_some());
+        let occ = SceneOccluder::new(scene, scene.shadows());
+        let light = &scene.unit_lights()[l];
+        let spp = self.spp as usize;
         let mut k = 0;
-        for y in strip.y0..strip.y1 {
-            for x in strip.x0..strip.x1 {
-                self.resolve_pixel(x, y, k, b, tile);
-                k += spp;
+        for y in strip.window.y0..strip.window.y1 {
+            for x in strip.window.x0..strip.window.x1 {
+                let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
+                let fog_pattern =
+                    fog.map(|_| Pattern::new(self.spp, pixel_seed(x, y) ^ 0x5bd1_e995));
+                let (mut color, mut glow, mut fog_sum) = (Vec3::ZERO, Vec3::ZERO, Vec3::ZERO);
+                let (mut uv, mut weights) = (0.0f32, 0.0f32);
+                for s in 0..spp {
+                    let w = strip.weights[k];
+                    let point = point_of[k];
+                    let mut lit = if point == NO_POINT {
+                        PointLight::default()
+                    } else if (point as usize) < np {
+                        merged[point as usize]
+                    } else {
+                        refined[point as usize - np]
+                    };
+                    if let Some(f) = fog {
+                        let tr = strip.transmittance[k];
+                        if tr < 1.0 {
+                            lit.share *= tr;
+                            lit.glow *= tr;
+                        }
+                        // The fog march's offset: a second, decorrelated
+                        // stratified coordinate of the same deterministic
+                        // pattern (only drawn when there is fog to march).
+                        let jitter = fog_pattern.as_ref().map_or(0.0, |p| p.sample(s as u32).0);
+                        let (dx, dy) = strip.offsets[k];
+                        let ray = self.camera.ray(cx + dx, cy + dy);
+                        fog_sum += w * f.inscatter_one(
+                            l,
+                            light,
+                            &occ,
+                            (ray.origin, ray.direction),
+                            strip.t_end[k],
+                            jitter,
+                        );
+                    }
+                    color += w * lit.share;
+                    glow += w * lit.glow;
+                    uv += w * lit.ultraviolet;
+                    weights += w;
+                    k += 1;
+                }
+                let norm = if weights > 0.0 { 1.0 / weights } else { 0.0 };
+                sums.color.push(color * norm);
+                if self.glow {
+                    sums.glow.push(glow * norm);
+                }
+                if fog.is_some() {
+                    sums.fog.push(fog_sum * norm);
+                }
+                sums.uv.push(uv * norm);
+            }
+        }
+    }
+
+    /// The camera's part of pass 4 over a strip: each pixel's alpha and
+    /// background, and the depth, normal and id of the sample nearest its
+    /// centre (appended to `view`); `surfaces` are the strip's samples'.
+    fn resolve_view(&self, strip: &Strip, surfaces: &[SampleSurface], view: &mut ViewSums) {
+        let spp = self.spp as usize;
+        let mut k = 0;
+        for _ in strip.window.y0..strip.window.y1 {
+            for _ in strip.window.x0..strip.window.x1 {
+                let (mut alpha, mut weights, mut background) = (0.0f32, 0.0f32, Vec3::ZERO);
+                let mut nearest = f32::INFINITY;
+                let (mut depth, mut normal, mut id) = (f32::INFINITY, Vec3::ZERO, -1.0f32);
+                for _ in 0..spp {
+                    let (dx, dy) = strip.offsets[k];
+                    let w = strip.weights[k];
+                    let d2 = dx * dx + dy * dy;
+                    let t = strip.t[k];
+                    if t.is_nan() {
+                        background += w * self.background;
+                        if d2 < nearest {
+                            nearest = d2;
+                            depth = f32::INFINITY;
+                            normal = Vec3::ZERO;
+                            id = -1.0;
+                        }
+                    } else {
+                        alpha += w;
+                        if d2 < nearest {
+                            nearest = d2;
+                            depth = t;
+                            normal = surfaces[k].n;
+                            id = surfaces[k].object as f32;
+                        }
+                    }
+                    weights += w;
+                    k += 1;
+                }
+                let norm = if weights > 0.0 { 1.0 / weights } else { 0.0 };
+                view.alpha.push(alpha * norm);
+                view.background.push(background * norm);
+                view.depth.push(depth);
+                view.normal.push(normal);
+                view.id.push(id);
             }
         }
     }
@@ -537,14 +1096,21 @@ impl Context<'_> {
     /// through the BVH in packets of consecutive samples (a pixel's
     /// samples, or neighbouring pixels of a row), which give each ray the
     /// hit `Geometry::intersect` gives it.
-    fn visibility(&self, index: usize, strip: Window, b: &mut Buffers, bvh_rays: &mut u64) {
+    fn visibility(
+        &self,
+        index: usize,
+        strip: Window,
+        offsets: &[(f32, f32)],
+        b: &mut Buffers,
+        bvh_rays: &mut u64,
+    ) {
         let spp = self.spp as usize;
         let geometry = self.scene.geometry();
         b.hits.clear();
         if let Some(primary) = &self.primary {
             b.xs.clear();
             b.ys.clear();
-            each_position(strip, spp, &b.offsets, |px, py| {
+            each_position(strip, spp, offsets, |px, py| {
                 b.xs.push(px);
                 b.ys.push(py);
             });
@@ -582,7 +1148,7 @@ impl Context<'_> {
             }
         } else {
             b.rays.clear();
-            each_position(strip, spp, &b.offsets, |px, py| {
+            each_position(strip, spp, offsets, |px, py| {
                 let ray = self.camera.ray(px, py);
                 b.rays.push(PacketRay {
                     origin: ray.origin,
@@ -595,125 +1161,6 @@ impl Context<'_> {
             self.scene.intersect_packet(&b.rays, &mut b.hits);
             *bvh_rays += b.rays.len() as u64;
         }
-    }
-
-    /// Pass 4 for pixel `(x, y)`, whose samples start at `first` in the
-    /// strip's buffers: each sample takes its point's share per light
-    /// (dimmed by the fog's extinction along its ray, plus each light's
-    /// fog along it) through the filter into the beauty, the light layers
-    /// and the AOVs.
-    fn resolve_pixel(&self, x: u32, y: u32, first: usize, b: &mut Buffers, tile: &mut Tile) {
-        let scene = self.scene;
-        let lights = scene.lights();
-        let np = b.points.len();
-        let seed = pixel_seed(x, y);
-        let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
-        let shares = &mut b.shares;
-        let sums = &mut b.sums;
-        sums.fill(Vec3::ZERO);
-        let mut beauty = Vec3::ZERO;
-        let mut fog_sum = Vec3::ZERO;
-        let (mut alpha, mut weights, mut ultraviolet) = (0.0f32, 0.0f32, 0.0f32);
-        // The sample nearest the centre supplies depth, normal and id.
-        let mut nearest = f32::INFINITY;
-        let (mut depth, mut normal, mut id) = (f32::INFINITY, Vec3::ZERO, -1.0f32);
-        let fog_pattern = scene
-            .fog()
-            .map(|_| Pattern::new(self.spp, seed ^ 0x5bd1_e995));
-        let occ = SceneOccluder::new(scene, scene.shadows());
-        for s in 0..self.spp as usize {
-            let k = first + s;
-            let (dx, dy) = b.offsets[k];
-            let w = b.weights[k];
-            let surface = &b.surfaces[k];
-            let point = b.point_of[k];
-            // The point's share of each light (zero on a miss), and its
-            // ultraviolet summed over the lights in light order.
-            let mut sample_uv = 0.0;
-            if point == NO_POINT {
-                shares.fill(Vec3::ZERO);
-            } else {
-                let p = point as usize;
-                // Points from `np` on are refined ones.
-                let (lit, n, p) = if p < np {
-                    (&b.lit, np, p)
-                } else {
-                    (&b.lit_refined, b.refined.len(), p - np)
-                };
-                for (l, share) in shares.iter_mut().enumerate() {
-                    let lit = &lit[l * n + p];
-                    *share = lit.share;
-                    sample_uv += lit.ultraviolet;
-                }
-            }
-            let fog = match scene.fog() {
-                Some(f) => {
-                    // The fog march's offset: a second, decorrelated
-                    // stratified coordinate of the same deterministic
-                    // pattern (only drawn when there is fog to march).
-                    let jitter = fog_pattern.as_ref().map_or(0.0, |p| p.sample(s as u32).0);
-                    let ray = self.camera.ray(cx + dx, cy + dy);
-                    let t_end = if surface.is_hit() {
-                        let tr = f.transmittance(ray.origin, ray.direction, surface.t);
-                        if tr < 1.0 {
-                            shares.iter_mut().for_each(|s| *s *= tr);
-                        }
-                        surface.t
-                    } else {
-                        scene.geometry().exit_distance(ray.origin, ray.direction)
-                    };
-                    f.inscatter(
-                        lights,
-                        &occ,
-                        (ray.origin, ray.direction),
-                        t_end,
-                        jitter,
-                        shares,
-                    )
-                }
-                None => Vec3::ZERO,
-            };
-            let d2 = dx * dx + dy * dy;
-            fog_sum += w * fog;
-            // Light shares (surface light plus each light's fog) add up
-            // to the beauty, hit or miss.
-            let mut color = Vec3::ZERO;
-            for (sum, share) in sums.iter_mut().zip(shares.iter()) {
-                *sum += w * *share;
-                color += *share;
-            }
-            beauty += w * color;
-            if surface.is_hit() {
-                alpha += w;
-                ultraviolet += w * sample_uv;
-                if d2 < nearest {
-                    nearest = d2;
-                    depth = surface.t;
-                    normal = surface.n;
-                    id = surface.object as f32;
-                }
-            } else {
-                beauty += w * self.background;
-                if d2 < nearest {
-                    nearest = d2;
-                    depth = f32::INFINITY;
-                    normal = Vec3::ZERO;
-                    id = -1.0;
-                }
-            }
-            weights += w;
-        }
-        let norm = if weights > 0.0 { 1.0 / weights } else { 0.0 };
-        let b = beauty * norm;
-        tile.beauty.push([b.x, b.y, b.z, alpha * norm]);
-        for (layer, sum) in tile.lights.iter_mut().zip(sums.iter()) {
-            layer.push(*sum * norm);
-        }
-        tile.depth.push(depth);
-        tile.normal.push(normal);
-        tile.id.push(id);
-        tile.ultraviolet.push(ultraviolet * norm);
-        tile.fog.push(fog_sum * norm);
     }
 }
 

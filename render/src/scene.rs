@@ -10,7 +10,8 @@ use crate::error::{file_label, RenderError, MAX_PIXELS, MAX_SIDE, MAX_SPP};
 use crate::fogpass::SceneFog;
 use crate::geometry::Geometry;
 pub use crate::geometry::{Hit, BVH_PRESET};
-use crate::shadow::{shadow_pass, SceneOccluder, Shadows};
+use crate::shadow::{shadow_pass_reusing, SceneOccluder, Shadows};
+use glam::Vec3;
 use lightrig::{ImageCache, Light, LightDesc};
 use rig::{CameraDesc, Document, PixelFilter, RenderSettings};
 use std::time::Duration;
@@ -44,14 +45,71 @@ pub struct SceneStats {
 /// the shadow maps, the compiled lights, the camera and the settings.
 pub struct Scene {
     geometry: Geometry,
+    /// The lights the mesh files define (placed by their objects).
+    mesh_lights: Vec<LightDesc>,
     objects: Vec<SceneObject>,
+    /// The descriptions of [`Scene::lights`], in order.
+    descs: Vec<LightDesc>,
     lights: Vec<Light>,
+    unit_lights: Vec<Light>,
+    gains: Vec<Gain>,
     shadows: Shadows,
     fog: Option<SceneFog>,
+    images: ImageCache,
     camera: CameraDesc,
     settings: RenderSettings,
     file: String,
     stats: SceneStats,
+}
+
+/// What a light's unit layer is multiplied by (Fig. 24's `intensity *
+/// color`, and `intensity * ultraviolet` for the fourth channel): the
+/// renderer evaluates every light at unit emission
+/// ([`Scene::unit_lights`]) and scales its layer by its gain at the end,
+/// so that a change of intensity or color re-weights a layer without
+/// lighting anything again.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gain {
+    /// intensity · color, linear RGB, each >= 0.
+    pub color: Vec3,
+    /// intensity · ultraviolet, >= 0.
+    pub ultraviolet: f32,
+}
+
+/// `desc` at unit emission, and its gain: intensity 1, color white,
+/// ultraviolet 1, and `max_intensity` divided by the intensity (so that
+/// appendix B's clamp keeps its shape, `I(d) / K` depending only on `M /
+/// K`); the gain is intensity · color and intensity · ultraviolet. For a
+/// dark light (intensity 0) the gain is zero and the clamp is dropped.
+#[must_use]
+pub fn unit_light(desc: &LightDesc) -> (LightDesc, Gain) {
+    let p = &desc.params;
+    let gain = Gain {
+        color: p.color * p.intensity,
+        ultraviolet: p.ultraviolet * p.intensity,
+    };
+    let mut unit = desc.clone();
+    unit.params.intensity = 1.0;
+    unit.params.color = Vec3::ONE;
+    unit.params.ultraviolet = 1.0;
+    unit.params.max_intensity = if p.intensity > 0.0 {
+        p.max_intensity.map(|m| m / p.intensity)
+    } else {
+        None
+    };
+    (unit, gain)
+}
+
+/// Which lights a new light side of a scene ([`Scene::set_lights`]) must
+/// light again.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct LightChanges {
+    /// Per new light: the index of the old light of the same name whose
+    /// evaluation it repeats exactly (only its gain may differ), or `None`
+    /// when it must be lit again.
+    pub same_as: Vec<Option<usize>>,
+    /// The shadows whose maps were rendered or read anew.
+    pub maps: Vec<usize>,
 }
 
 impl Scene {
@@ -61,7 +119,8 @@ impl Scene {
     /// BVH), records for each object the lights that light it
     /// ([`rig::select::is_lit`]), runs the shadow pass over the geometry
     /// and compiles every enabled light (plus the lights mesh files define,
-    /// placed by their object's transform) against its maps.
+    /// placed by their object's transform) against its maps, as described
+    /// ([`Scene::lights`]) and at unit emission ([`Scene::unit_lights`]).
     ///
     /// Objects without a material get the default material; mesh parts with
     /// a file color get the default material in that color.
@@ -72,11 +131,64 @@ impl Scene {
     pub fn from_document(doc: &Document) -> Result<Self, RenderError> {
         let file = file_label(doc);
         check_settings(&doc.render, &file)?;
-
         let (geometry, mesh_lights) = Geometry::from_document(doc, &file)?;
+        let g = geometry.stats();
+        let mut scene = Scene {
+            geometry,
+            mesh_lights,
+            objects: Vec::new(),
+            descs: Vec::new(),
+            lights: Vec::new(),
+            unit_lights: Vec::new(),
+            gains: Vec::new(),
+            shadows: Shadows::default(),
+            fog: None,
+            images: ImageCache::new(),
+            camera: doc.camera.clone(),
+            settings: doc.render.clone(),
+            file,
+            stats: SceneStats {
+                triangles: g.triangles,
+                bvh_build: g.bvh_build,
+                geometry: g.load,
+                shadow_pass: Duration::ZERO,
+            },
+        };
+        scene.set_lights(doc, None)?;
+        Ok(scene)
+    }
+
+    /// Replaces the camera and render settings (the geometry, shadows and
+    /// lights stay).
+    ///
+    /// # Errors
+    /// As [`Scene::from_document`] for the settings.
+    pub(crate) fn set_view(&mut self, doc: &Document) -> Result<(), RenderError> {
+        check_settings(&doc.render, &self.file)?;
+        self.camera = doc.camera.clone();
+        self.settings = doc.render.clone();
+        Ok(())
+    }
+
+    /// Builds everything on the lights' side of `doc` over this scene's
+    /// geometry (which must be `doc`'s): the light list, each object's
+    /// lights, the shadow pass (keeping the maps of the current pass whose
+    /// camera and casters are unchanged, when `old` is given), the compiled
+    /// lights and the fog's lights. With `old` (the document the scene was
+    /// built from), says which lights repeat an old light's evaluation
+    /// exactly. On an error the scene is unchanged.
+    ///
+    /// # Errors
+    /// As [`Scene::from_document`].
+    pub(crate) fn set_lights(
+        &mut self,
+        doc: &Document,
+        old: Option<&Document>,
+    ) -> Result<LightChanges, RenderError> {
+        let file = self.file.clone();
         let mut light_descs: Vec<LightDesc> =
             doc.lights.iter().filter(|l| l.enabled).cloned().collect();
-        light_descs.extend(mesh_lights);
+        light_descs.extend(self.mesh_lights.iter().cloned());
 
         // Lights: names unique and not reserved, each compiled once.
         for (i, l) in light_descs.iter().enumerate() {
@@ -99,7 +211,7 @@ impl Scene {
                 });
             }
         }
-        let objects = doc
+        let objects: Vec<SceneObject> = doc
             .objects
             .iter()
             .map(|o| SceneObject {
@@ -116,41 +228,130 @@ impl Scene {
         // The shadow pass over the geometry (before the lights, which
         // reference its maps and the origins of its ray-traced shadows),
         // then every light compiled with its blockers, textures (images
-        // loaded once, shared) and shadows.
-        let shadows = shadow_pass(&geometry, doc, &light_descs, &file)?;
-        let images = ImageCache::new();
+        // loaded once, shared) and shadows: as described, for the probe,
+        // and at unit emission, for the renderer.
+        let previous = old.map(|_| &self.shadows);
+        let (shadows, fresh) =
+            shadow_pass_reusing(&self.geometry, doc, &light_descs, &file, previous)?;
         let resources = lightrig::Resources {
             shadow_origins: &shadows.origins,
-            ..doc.resources(&images, &shadows.maps)
+            ..doc.resources(&self.images, &shadows.maps)
         };
-        let lights = light_descs
-            .iter()
-            .map(|l| Light::compile_with(l, &resources))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|source| RenderError::Light {
-                file: file.clone(),
-                source,
-            })?;
+        let compile = |descs: &[LightDesc]| {
+            descs
+                .iter()
+                .map(|l| Light::compile_with(l, &resources))
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|source| RenderError::Light {
+                    file: file.clone(),
+                    source,
+                })
+        };
+        let lights = compile(&light_descs)?;
+        let (units, gains): (Vec<LightDesc>, Vec<Gain>) =
+            light_descs.iter().map(unit_light).unzip();
+        let unit_lights = compile(&units)?;
         let names: Vec<String> = light_descs.iter().map(|l| l.name.clone()).collect();
         let fog = SceneFog::from_document(doc, &names, &file)?;
-        let g = geometry.stats();
-        let stats = SceneStats {
-            triangles: g.triangles,
-            bvh_build: g.bvh_build,
-            geometry: g.load,
-            shadow_pass: shadows.pass_time,
+
+        let maps: Vec<usize> = (0..fresh.len()).filter(|&i| fresh[i]).collect();
+        let same_as = match old {
+            None => vec![None; light_descs.len()],
+            Some(old) => {
+                let new = New {
+                    doc,
+                    shadows: &shadows,
+                    fresh: &fresh,
+                    objects: &objects,
+                    fog: fog.as_ref(),
+                };
+                light_descs
+                    .iter()
+                    .enumerate()
+                    .map(|(i, d)| {
+                        let j = self.descs.iter().position(|o| o.name == d.name)?;
+                        self.repeats(old, j, &new, i, d).then_some(j)
+                    })
+                    .collect()
+            }
         };
-        Ok(Scene {
-            geometry,
-            objects,
-            lights,
-            shadows,
-            fog,
-            camera: doc.camera.clone(),
-            settings: doc.render.clone(),
-            file,
-            stats,
-        })
+        self.stats.shadow_pass = shadows.pass_time;
+        self.objects = objects;
+        self.descs = light_descs;
+        self.lights = lights;
+        self.unit_lights = unit_lights;
+        self.gains = gains;
+        self.shadows = shadows;
+        self.fog = fog;
+        Ok(LightChanges { same_as, maps })
+    }
+
+    /// Whether new light `i` (`desc`, of `new`) evaluates exactly as old
+    /// light `j` (of `old`): the same description at unit emission, the same
+    /// blockers, textures and shadows (no map of them made anew), the same
+    /// objects and the same fog scale.
+    fn repeats(&self, old: &Document, j: usize, new: &New<'_>, i: usize, desc: &LightDesc) -> bool {
+        let doc = new.doc;
+        let before = &self.descs[j];
+        if unit_light(before).0 != unit_light(desc).0 {
+            return false;
+        }
+        let blockers_same = desc.blockers.iter().all(|n| {
+            let find = |d: &Document| d.blockers.iter().find(|b| &b.name == n).cloned();
+            find(old) == find(doc)
+        });
+        let textures_same = desc.textures.iter().all(|n| {
+            let find = |d: &Document| d.textures.iter().find(|t| &t.name == n).cloned();
+            find(old) == find(doc)
+        });
+        if !blockers_same || !textures_same {
+            return false;
+        }
+        for name in &desc.shadows {
+            let (Some(a), Some(b)) = (
+                old.shadows.iter().position(|s| &s.name == name),
+                doc.shadows.iter().position(|s| &s.name == name),
+            ) else {
+                return false;
+            };
+            if old.shadows[a] != doc.shadows[b]
+                || new.fresh[b]
+                || self.shadows.origins.get(a) != new.shadows.origins.get(b)
+                || self.shadows.casters.get(a) != new.shadows.casters.get(b)
+            {
+                return false;
+            }
+        }
+        let lit = |objects: &[SceneObject], l: usize| -> Vec<bool> {
+            objects
+                .iter()
+                .map(|o| o.lights.contains(&(l as u32)))
+                .collect()
+        };
+        if self.objects.len() != new.objects.len() || lit(&self.objects, j) != lit(new.objects, i) {
+            return false;
+        }
+        let scale = |fog: Option<&SceneFog>, l: usize| fog.and_then(|f| f.scale_of(l));
+        scale(self.fog.as_ref(), j) == scale(new.fog, i)
+    }
+
+    /// The lights at unit emission (see [`Gain`]), in [`Scene::lights`]
+    /// order: what the renderer evaluates.
+    #[must_use]
+    pub fn unit_lights(&self) -> &[Light] {
+        &self.unit_lights
+    }
+
+    /// Each light's gain, in [`Scene::lights`] order.
+    #[must_use]
+    pub fn gains(&self) -> &[Gain] {
+        &self.gains
+    }
+
+    /// The descriptions of [`Scene::lights`], in order.
+    #[must_use]
+    pub fn light_descs(&self) -> &[LightDesc] {
+        &self.descs
     }
 
     /// The triangles, their BVH and per-object data.
@@ -228,6 +429,15 @@ impl Scene {
     pub fn stats(&self) -> SceneStats {
         self.stats
     }
+}
+
+/// The new side of [`Scene::repeats`]'s comparison.
+struct New<'a> {
+    doc: &'a Document,
+    shadows: &'a Shadows,
+    fresh: &'a [bool],
+    objects: &'a [SceneObject],
+    fog: Option<&'a SceneFog>,
 }
 
 impl AsRef<Geometry> for Scene {

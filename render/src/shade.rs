@@ -223,6 +223,56 @@ impl Material {
         self.lanes(light, illumination, mask, n, v)
     }
 
+    /// The fluorescent glow alone at [`LANES`] points under one light, for
+    /// a renderer that keeps the glow apart from the rest of the share (it
+    /// scales with the light's ultraviolet, the rest with its color):
+    /// `response(id) · (fluorescence · ((d · UV) · max(0, N·L)))` per
+    /// channel then lane, for the lanes set in both `mask` and
+    /// `illumination.lit` whose ultraviolet is above 0, and `0.0`
+    /// elsewhere (every lane without fluorescence). `n` as for
+    /// [`Material::shade_lanes`].
+    #[must_use]
+    pub fn glow_lanes(
+        &self,
+        light: &Light,
+        il: &IlluminationLanes,
+        mask: u32,
+        n: &[[f32; LANES]; 3],
+    ) -> [[f32; LANES]; 3] {
+        let zero = [[0.0; LANES]; 3];
+        let shaded = mask & il.lit & ALL;
+        if shaded == 0 || self.fluorescence == Vec3::ZERO {
+            return zero;
+        }
+        let factor = self.response(light.id);
+        if factor == Vec3::ZERO {
+            return zero;
+        }
+        let splat = f32x8::splat;
+        let [nx, ny, nz] = n.map(f32x8::new);
+        let [lx, ly, lz] = il.to_light.map(f32x8::new);
+        let cos = max_zero(nx * lx + ny * ly + nz * lz);
+        let uv = f32x8::new(il.ultraviolet);
+        let glowing = lane_mask(shaded) & uv.cmp_gt(f32x8::ZERO);
+        let g = splat(light.diffuse) * uv * cos;
+        let (fl, f) = (self.fluorescence.to_array(), factor.to_array());
+        std::array::from_fn(|k| {
+            glowing
+                .blend(splat(f[k]) * (splat(fl[k]) * g), f32x8::ZERO)
+                .to_array()
+        })
+    }
+
+    /// This material without its fluorescence (the rest of the share, for
+    /// [`Material::glow_lanes`]'s renderer).
+    #[must_use]
+    pub fn without_glow(&self) -> Self {
+        Self {
+            fluorescence: Vec3::ZERO,
+            ..self.clone()
+        }
+    }
+
     /// [`Material::lanes`] compiled for AVX2.
     ///
     /// # Safety

@@ -58,6 +58,25 @@ pub struct Shadows {
     pub origins: Vec<Option<ShadowTarget>>,
     /// Wall time of the shadow pass (map rendering and loading).
     pub pass_time: Duration,
+    /// Per shadow: how its map was made (`None` for ray-traced or
+    /// unreferenced shadows), so that a later pass can keep a map whose
+    /// plan and casters did not change ([`shadow_pass_reusing`]).
+    pub(crate) plans: Vec<Option<MapPlan>>,
+}
+
+/// How one map was made: rendered from `frame` at `resolution`, or read
+/// from `file`.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum MapPlan {
+    Render {
+        frame: projector::Frame,
+        resolution: u32,
+        save: Option<std::path::PathBuf>,
+    },
+    File {
+        path: std::path::PathBuf,
+        resolution: u32,
+    },
 }
 
 /// The shadow pass: for every `[[shadow]]` that some enabled light of
@@ -79,7 +98,25 @@ pub fn shadow_pass(
     lights: &[LightDesc],
     file: &str,
 ) -> Result<Shadows, RenderError> {
+    shadow_pass_reusing(geometry, doc, lights, file, None).map(|(shadows, _)| shadows)
+}
+
+/// [`shadow_pass`], keeping each map of `previous` (a pass over the same
+/// geometry) whose camera, resolution, file and casters are unchanged; the
+/// second value says, per shadow, whether its map was rendered or read
+/// anew (or is new).
+///
+/// # Errors
+/// As [`shadow_pass`].
+pub(crate) fn shadow_pass_reusing(
+    geometry: &Geometry,
+    doc: &Document,
+    lights: &[LightDesc],
+    file: &str,
+    previous: Option<&Shadows>,
+) -> Result<(Shadows, Vec<bool>), RenderError> {
     let start = Instant::now();
+    let mut fresh = vec![false; doc.shadows.len()];
     let err = |shadow: &str, what: String| RenderError::Shadow {
         file: file.to_string(),
         shadow: shadow.to_string(),
@@ -91,6 +128,16 @@ pub fn shadow_pass(
         methods: doc.shadows.iter().map(|s| s.method.clone()).collect(),
         origins: vec![None; doc.shadows.len()],
         pass_time: Duration::ZERO,
+        plans: vec![None; doc.shadows.len()],
+    };
+    // The previous map of shadow `index`, if it was made by `plan` with
+    // the same casters.
+    let kept = |index: usize, plan: &MapPlan, casters: &[bool]| {
+        let prev = previous?;
+        (prev.plans.get(index)?.as_ref() == Some(plan)
+            && prev.casters.get(index).map(Vec::as_slice) == Some(casters))
+        .then(|| prev.maps.get(index).cloned().flatten())
+        .flatten()
     };
     for (index, shadow) in doc.shadows.iter().enumerate() {
         let Some(first) = owner(shadow, lights) else {
@@ -120,6 +167,17 @@ pub fn shadow_pass(
             continue;
         };
         if let Some(path) = map_file {
+            let plan = MapPlan::File {
+                path: path.clone(),
+                resolution: *resolution,
+            };
+            if let Some(map) = kept(index, &plan, &out.casters[index]) {
+                out.maps[index] = Some(map);
+                out.plans[index] = Some(plan);
+                continue;
+            }
+            fresh[index] = true;
+            out.plans[index] = Some(plan);
             // The file must be the size the table says (`resolution`), so
             // a stale or wrong map is an error, not a silent mismatch.
             let map = DepthMap::read_exr_sized(path, *resolution, *resolution).map_err(|e| {
@@ -151,6 +209,18 @@ pub fn shadow_pass(
                 .map_err(|e| err(&shadow.name, e))?,
             _ => lightrig::shadow_camera(shadow, &window).map_err(|e| err(&shadow.name, e))?,
         };
+        let plan = MapPlan::Render {
+            frame,
+            resolution: *resolution,
+            save: save.clone(),
+        };
+        if let Some(map) = kept(index, &plan, &out.casters[index]) {
+            out.maps[index] = Some(map);
+            out.plans[index] = Some(plan);
+            continue;
+        }
+        fresh[index] = true;
+        out.plans[index] = Some(plan);
         let map = render_map(geometry, frame, *resolution, &out.casters[index])
             .map_err(|e| err(&shadow.name, e.to_string()))?;
         if let Some(path) = save {
@@ -160,7 +230,7 @@ pub fn shadow_pass(
         out.maps[index] = Some(Arc::new(map));
     }
     out.pass_time = start.elapsed();
-    Ok(out)
+    Ok((out, fresh))
 }
 
 /// The light that places a `[[shadow]]` without a camera of its own: the

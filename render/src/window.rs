@@ -7,7 +7,7 @@ pub const TILE: u32 = 32;
 
 /// A half-open pixel rectangle of the full image: columns `x0..x1`, rows
 /// `y0..y1`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Window {
     /// First column.
     pub x0: u32,

@@ -57,6 +57,10 @@ fn peers() -> Option<Document> {
     Some(hd(rig::load(&root.join("bench/peers.rig")).ok()?))
 }
 
+thread_local! {
+    static FLIP: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
 fn key(doc: &mut Document) -> &mut lightrig::LightDesc {
     doc.lights
         .iter_mut()
@@ -74,9 +78,16 @@ fn time_updates(
     edit: &dyn Fn(&mut Document, bool),
 ) -> Duration {
     let mut total = Duration::ZERO;
-    for i in 0..iters {
+    for _ in 0..iters {
         let mut doc = engine.document().clone();
-        edit(&mut doc, i % 2 == 0);
+        // Flip from whatever the last update left, so that every update
+        // changes something.
+        let flip = FLIP.with(|f| {
+            let v = !f.get();
+            f.set(v);
+            v
+        });
+        edit(&mut doc, flip);
         let start = Instant::now();
         let mut first = None;
         engine

@@ -105,7 +105,9 @@
 
 pub mod anim;
 pub mod document;
+// pub mod edit;
 mod error;
+pub mod keys;
 mod load;
 mod node;
 mod reader;

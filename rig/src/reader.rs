@@ -9,6 +9,7 @@
 use super::error::{Error, ErrorKind};
 use super::node::{FileId, Key as NodeKey, Node, NodeKind, Sources};
 use crate::anim::{Curve, Interpolation, Key};
+use crate::keys::{DefaultValue, KeyInfo, KeyKind};
 use glam::{Vec2, Vec3};
 use std::fmt::Write as _;
 use std::ops::Range;
@@ -30,12 +31,40 @@ pub(crate) struct TableSpec {
     pub name: &'static str,
     /// Single or named.
     pub arity: Arity,
-    /// Every key the table accepts (for unknown-key errors and their
-    /// suggestions), `name` included for named tables.
-    pub keys: &'static [&'static str],
+    /// Every key the table accepts, with its range and default (the table
+    /// of keys, [`crate::keys`]): for unknown-key errors and their
+    /// suggestions, and for the getters of [`TableReader`]. `name` included
+    /// for named tables.
+    pub keys: &'static [KeyInfo],
     /// The keys of earlier layers that a key set in a later layer removes
     /// when tables merge (`angle` removes `width` and `height`, ...).
     pub supersedes: fn(key: &str, value: &Node) -> &'static [&'static str],
+}
+
+impl TableSpec {
+    /// Whether the table accepts `key`.
+    pub fn accepts(&self, key: &str) -> bool {
+        self.keys.iter().any(|k| k.name == key)
+    }
+
+    /// The row of `key` in the table of keys.
+    pub fn key(&self, key: &str) -> Option<&'static KeyInfo> {
+        self.keys.iter().find(|k| k.name == key)
+    }
+}
+
+/// The help of an unknown `key` in a table of kind `spec` (`kinds`: every
+/// kind of table): "did you mean" a close key of the table, where a
+/// top-level `include` goes, or the other tables that take the key.
+pub(crate) fn unknown_key_help(spec: &TableSpec, kinds: &[TableSpec], key: &str) -> Option<String> {
+    match closest(key, spec.keys.iter().map(|k| k.name)) {
+        Some(best) => Some(format!("did you mean `{best}`?")),
+        None if key == "include" => {
+            Some("a top-level `include` must come before the first [table] header".to_owned())
+        }
+        None => elsewhere_except(kinds, key, Some(spec.name))
+            .map(|tables| format!("`{key}` is a key of {tables}, not of {}", table_label(spec))),
+    }
 }
 
 /// Nothing is superseded but the key itself.
@@ -107,7 +136,7 @@ pub(crate) fn elsewhere_except(
 ) -> Option<String> {
     let found: Vec<String> = kinds
         .iter()
-        .filter(|s| Some(s.name) != except && key != "name" && s.keys.contains(&key))
+        .filter(|s| Some(s.name) != except && key != "name" && s.accepts(key))
         .map(table_label)
         .collect();
     (!found.is_empty()).then(|| found.join(" or "))
@@ -135,10 +164,6 @@ impl Bounds {
     pub const ANY: Bounds = Bounds::new(f64::NEG_INFINITY, false, f64::INFINITY, false);
     /// `>= 0`.
     pub const NON_NEG: Bounds = Bounds::new(0.0, false, f64::INFINITY, false);
-    /// `> 0`.
-    pub const POSITIVE: Bounds = Bounds::new(0.0, true, f64::INFINITY, false);
-    /// `[0, 1]`.
-    pub const UNIT: Bounds = Bounds::new(0.0, false, 1.0, false);
 
     /// From `lo` to `hi`, each end open (excluded) or closed.
     pub const fn new(lo: f64, lo_open: bool, hi: f64, hi_open: bool) -> Self {
@@ -155,6 +180,28 @@ impl Bounds {
     pub const fn unit(mut self, unit: &'static str) -> Self {
         self.unit = unit;
         self
+    }
+
+    /// The range of a number key of the table of keys (any finite number
+    /// for a key of another kind); a range in degrees says so in its
+    /// message.
+    pub fn of(key: &KeyInfo) -> Self {
+        match key.kind {
+            KeyKind::Number {
+                min,
+                min_inclusive,
+                max,
+                max_inclusive,
+            } => {
+                let b = Bounds::new(min, !min_inclusive, max, !max_inclusive);
+                if key.unit == "degrees" {
+                    b.unit("degrees")
+                } else {
+                    b
+                }
+            }
+            _ => Bounds::ANY,
+        }
     }
 
     fn contains(&self, x: f64) -> bool {
@@ -921,21 +968,9 @@ impl<'a> TableReader<'a> {
             used,
             time,
         };
-        if let Some(e) = table
-            .entries
-            .iter()
-            .find(|e| !spec.keys.contains(&e.key.name.as_str()))
-        {
+        if let Some(e) = table.entries.iter().find(|e| !spec.accepts(&e.key.name)) {
             let key = &e.key.name;
-            let help = match closest(key, spec.keys.iter().copied()) {
-                Some(best) => Some(format!("did you mean `{best}`?")),
-                None if key == "include" => Some(
-                    "a top-level `include` must come before the first [table] header".to_owned(),
-                ),
-                None => elsewhere_except(table.kinds, key, Some(spec.name)).map(|tables| {
-                    format!("`{key}` is a key of {tables}, not of {}", table_label(spec))
-                }),
-            };
+            let help = unknown_key_help(spec, table.kinds, key);
             return Err(sources
                 .error(
                     ErrorKind::UnknownKey,
@@ -1054,79 +1089,191 @@ impl<'a> TableReader<'a> {
         }
     }
 
-    /// `key` as an `f32` within `bounds`, if present.
-    pub fn f32(&mut self, key: &str, bounds: Bounds) -> Result<Option<f32>, Error> {
+    // ---- Getters by the table of keys ----
+    //
+    // Each takes the key's range and default from its row in the table of
+    // keys ([`TableSpec::keys`], [`crate::keys`]). The `_opt` getters give
+    // the value only when the table sets the key; the others fall back to
+    // the row's default. A key that is not in the table, or has no default
+    // of its type, is a bug in a reader: an error at the table's header
+    // that every read of such a table gives (so tests find it).
+
+    /// The row of `key`.
+    pub fn info(&self, key: &str) -> Result<&'static KeyInfo, Error> {
+        self.table.spec.key(key).ok_or_else(|| {
+            self.header_error(
+                ErrorKind::UnknownKey,
+                format!("internal error: `{key}` is not in the table of keys of this table"),
+            )
+        })
+    }
+
+    /// The range of the number `key` ([`Bounds::of`] its row).
+    pub fn bounds(&self, key: &str) -> Result<Bounds, Error> {
+        Ok(Bounds::of(self.info(key)?))
+    }
+
+    /// The default of `key`, which must have one.
+    fn default_of(&self, key: &str) -> Result<DefaultValue, Error> {
+        self.info(key)?.default.ok_or_else(|| self.no_default(key))
+    }
+
+    fn no_default(&self, key: &str) -> Error {
+        self.header_error(
+            ErrorKind::MissingKey,
+            format!("internal error: `{key}` has no default of its type in the table of keys"),
+        )
+    }
+
+    /// `key` as an `f32` within its range, if present.
+    pub fn number_opt(&mut self, key: &str) -> Result<Option<f32>, Error> {
+        let bounds = self.bounds(key)?;
         self.take(key).map(|v| v.f32(bounds)).transpose()
     }
 
-    /// `key` as an `f32` within `bounds`, or `default`.
-    pub fn f32_or(&mut self, key: &str, bounds: Bounds, default: f32) -> Result<f32, Error> {
-        Ok(self.f32(key, bounds)?.unwrap_or(default))
+    /// `key` as an `f32` within its range, or its default.
+    pub fn number(&mut self, key: &str) -> Result<f32, Error> {
+        match self.number_opt(key)? {
+            Some(x) => Ok(x),
+            // Defaults are written as the f32 they are (0.002, 0.1).
+            None => match self.default_of(key)? {
+                DefaultValue::Number(x) => Ok(x as f32),
+                _ => Err(self.no_default(key)),
+            },
+        }
     }
 
-    /// `key` as an integer in `lo..=hi` (within `u32`), or `default`.
-    pub fn u32_or(&mut self, key: &str, lo: u32, hi: u32, default: u32) -> Result<u32, Error> {
-        self.take(key)
-            .map(|v| {
-                v.int(i64::from(lo), i64::from(hi))
-                    .map(|i| u32::try_from(i).unwrap_or(hi))
-            })
-            .transpose()
-            .map(|x| x.unwrap_or(default))
+    /// `key` as an integer within its range, or its default.
+    pub fn integer(&mut self, key: &str) -> Result<i64, Error> {
+        let KeyKind::Integer { min, max } = self.info(key)?.kind else {
+            return Err(self.no_default(key));
+        };
+        match self.take(key) {
+            Some(v) => v.int(min, max),
+            None => match self.default_of(key)? {
+                DefaultValue::Integer(i) => Ok(i),
+                _ => Err(self.no_default(key)),
+            },
+        }
     }
 
-    /// `key` as `[x, y]` within `bounds`, or `default`.
-    pub fn vec2_or(&mut self, key: &str, bounds: Bounds, default: Vec2) -> Result<Vec2, Error> {
-        Ok(self
-            .take(key)
-            .map(|v| v.vec2(bounds))
-            .transpose()?
-            .unwrap_or(default))
+    /// [`TableReader::integer`] for a key whose range is within `u32`.
+    pub fn count(&mut self, key: &str) -> Result<u32, Error> {
+        // The range keeps the value in u32 (the table's tests check it).
+        self.integer(key)
+            .map(|i| u32::try_from(i).unwrap_or(u32::MAX))
     }
 
-    /// `key` as `[x, y, z]` within `bounds`, if present.
-    pub fn vec3(&mut self, key: &str, bounds: Bounds) -> Result<Option<Vec3>, Error> {
-        self.take(key).map(|v| v.vec3(bounds)).transpose()
+    /// `key` as `[x, y]` (finite), or its default.
+    pub fn vec2(&mut self, key: &str) -> Result<Vec2, Error> {
+        self.info(key)?;
+        match self.take(key) {
+            Some(v) => v.vec2(Bounds::ANY),
+            None => self.default_vec2(key),
+        }
     }
 
-    /// `key` as a color `[r, g, b]` (each >= 0), or `default`.
-    pub fn color_or(&mut self, key: &str, default: Vec3) -> Result<Vec3, Error> {
-        Ok(self
-            .take(key)
-            .map(|v| v.color())
-            .transpose()?
-            .unwrap_or(default))
+    /// The default of the `[x, y]` key `key`.
+    pub fn default_vec2(&self, key: &str) -> Result<Vec2, Error> {
+        match self.default_of(key)? {
+            DefaultValue::Vec2(d) => Ok(Vec2::from_array(d)),
+            _ => Err(self.no_default(key)),
+        }
+    }
+
+    /// The default of the `[x, y, z]` key `key`.
+    pub fn default_vec3(&self, key: &str) -> Result<Vec3, Error> {
+        match self.default_of(key)? {
+            DefaultValue::Vec3(d) => Ok(Vec3::from_array(d)),
+            _ => Err(self.no_default(key)),
+        }
+    }
+
+    /// `key` as `[x, y, z]` (finite), if present.
+    pub fn vec3_opt(&mut self, key: &str) -> Result<Option<Vec3>, Error> {
+        self.info(key)?;
+        self.take(key).map(|v| v.vec3(Bounds::ANY)).transpose()
+    }
+
+    /// `key` as `[x, y, z]` (finite), or its default.
+    pub fn vec3(&mut self, key: &str) -> Result<Vec3, Error> {
+        match self.vec3_opt(key)? {
+            Some(v) => Ok(v),
+            None => self.default_vec3(key),
+        }
+    }
+
+    /// `key` as a color `[r, g, b]` (each >= 0), or its default.
+    pub fn color(&mut self, key: &str) -> Result<Vec3, Error> {
+        self.info(key)?;
+        match self.take(key) {
+            Some(v) => v.color(),
+            None => match self.default_of(key)? {
+                DefaultValue::Color(d) => Ok(Vec3::from_array(d)),
+                _ => Err(self.no_default(key)),
+            },
+        }
     }
 
     /// `key` as a non-zero direction, if present.
     pub fn direction(&mut self, key: &str) -> Result<Option<Vec3>, Error> {
+        self.info(key)?;
         self.take(key).map(|v| v.direction()).transpose()
     }
 
-    /// `key` as a boolean, or `default`.
-    pub fn bool_or(&mut self, key: &str, default: bool) -> Result<bool, Error> {
-        Ok(self
-            .take(key)
-            .map(|v| v.bool())
-            .transpose()?
-            .unwrap_or(default))
+    /// `key` as a boolean, or its default.
+    pub fn boolean(&mut self, key: &str) -> Result<bool, Error> {
+        self.info(key)?;
+        match self.take(key) {
+            Some(v) => v.bool(),
+            None => match self.default_of(key)? {
+                DefaultValue::Bool(b) => Ok(b),
+                _ => Err(self.no_default(key)),
+            },
+        }
     }
 
-    /// `key` as one of the allowed words, if present.
+    /// `key` as one of the allowed words, if present. `choices` are the
+    /// words of the key's row with what each means (the row's words are
+    /// made from them, so they are one list).
     pub fn word<T: Copy>(
         &mut self,
         key: &str,
         choices: &[(&'static str, T)],
     ) -> Result<Option<T>, Error> {
+        self.info(key)?;
         self.take(key).map(|v| v.word(choices)).transpose()
     }
 
-    /// `key` as a list of glob patterns (one string or an array), or
-    /// `default`.
-    pub fn globs_or(&mut self, key: &str, default: &[&str]) -> Result<Vec<String>, Error> {
+    /// [`TableReader::word`], or the meaning of the row's default word.
+    pub fn word_or_default<T: Copy>(
+        &mut self,
+        key: &str,
+        choices: &[(&'static str, T)],
+    ) -> Result<T, Error> {
+        if let Some(t) = self.word(key, choices)? {
+            return Ok(t);
+        }
+        match self.default_of(key)? {
+            DefaultValue::Word(w) => choices
+                .iter()
+                .find(|(c, _)| *c == w)
+                .map(|&(_, t)| t)
+                .ok_or_else(|| self.no_default(key)),
+            _ => Err(self.no_default(key)),
+        }
+    }
+
+    /// `key` as a list of glob patterns (one string or an array), or its
+    /// default.
+    pub fn globs(&mut self, key: &str) -> Result<Vec<String>, Error> {
+        self.info(key)?;
         match self.take(key) {
             Some(v) => v.globs(),
-            None => Ok(default.iter().map(|s| (*s).to_owned()).collect()),
+            None => match self.default_of(key)? {
+                DefaultValue::Names(d) => Ok(d.iter().map(|s| (*s).to_owned()).collect()),
+                _ => Err(self.no_default(key)),
+            },
         }
     }
 }

@@ -5,25 +5,46 @@
 
 use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
-use super::super::reader::{Bounds, TableReader};
+use super::super::reader::TableReader;
 use super::transform::read_transform;
 use super::{default_up, error_at_first, parallel};
-use glam::{Vec2, Vec3};
-use lightrig::{FrameDesc, Placement, Projection};
+use crate::keys::default::{vec2, word};
+use crate::keys::Group::Placement;
+use crate::keys::KeyKind::{Transform, Vec2, Vec3, Word};
+use crate::keys::{key, names_of, range, words, KeyInfo, POSITIVE};
+use lightrig::{FrameDesc, Projection};
+
+/// What a frame's projection is.
+const PROJECTIONS: [(&str, Projection); 2] = [
+    ("perspective", Projection::Perspective),
+    ("parallel", Projection::Parallel),
+];
+
+/// The rows of the frame keys of `[[shadow]]` and `[[texture]]` (one
+/// list, in both tables).
+pub(crate) const FRAME: [KeyInfo; 9] = [
+    key("from", Placement, Vec3, None, "world units",
+        "the frame's origin (apex), world; required (or `transform`) once any frame key is set"),
+    key("to", Placement, Vec3, None, "world units",
+        "aim point, world; != `from`; default `from + [0, -1, 0]` (straight down)"),
+    key("up", Placement, Vec3, None, "",
+        "roll reference, not parallel to the axis; default [0, 1, 0], or [0, 0, -1] when the axis is vertical"),
+    key("transform", Placement, Transform, None, "",
+        "`world_from_frame`, 4 rows of 4 numbers, row-major; not with `from`/`to`/`up`"),
+    key("projection", Placement, Word(&words(&PROJECTIONS)), word("perspective"), "",
+        "rays from the origin, or parallel to the axis"),
+    key("width", Placement, POSITIVE, None, "",
+        "window half-width, > 0: a tangent for perspective, world units for parallel; default the light's window"),
+    key("height", Placement, POSITIVE, None, "",
+        "window half-height, > 0, with `width`; default the light's window"),
+    key("angle", Placement, range(0.0, false, 90.0, false), None, "degrees",
+        "half-angle in (0, 90): `width = height = tan(angle)`; perspective only"),
+    key("shear", Placement, Vec2, vec2([0.0, 0.0]), "", "shear of the centre line (dimensionless)"),
+];
 
 /// The keys of a frame of its own; any one of them gives the table a
 /// frame (`FrameDesc`), none leaves it to its light.
-pub(crate) const FRAME_KEYS: [&str; 9] = [
-    "from",
-    "to",
-    "up",
-    "transform",
-    "projection",
-    "width",
-    "height",
-    "angle",
-    "shear",
-];
+pub(crate) const FRAME_KEYS: [&str; 9] = names_of(&FRAME);
 
 /// The frame keys of a later layer that replace groups of earlier keys:
 /// `angle` and `width`/`height`; `transform` and `from`/`to`/`up`;
@@ -44,7 +65,10 @@ pub(crate) fn frame_supersedes(key: &str, value: &Node) -> &'static [&'static st
 /// affine and invertible; or keys of such matrices without shear, see
 /// [`super::transform`]). `what` names the thing placed in the conflict
 /// message ("a light").
-pub(crate) fn read_placement(r: &mut TableReader<'_>, what: &str) -> Result<Placement, Error> {
+pub(crate) fn read_placement(
+    r: &mut TableReader<'_>,
+    what: &str,
+) -> Result<lightrig::Placement, Error> {
     let look_at = ["from", "to", "up"];
     if let Some(t) = r.take("transform") {
         if let Some(k) = look_at.iter().find(|k| r.has(k)) {
@@ -54,10 +78,11 @@ pub(crate) fn read_placement(r: &mut TableReader<'_>, what: &str) -> Result<Plac
                 &format!("{what} is placed by `from`/`to`/`up` or by `transform`, not both"),
             ));
         }
-        return Ok(Placement::Matrix(read_transform(&t)?));
+        return Ok(lightrig::Placement::Matrix(read_transform(&t)?));
     }
-    let from = r.vec3("from", Bounds::ANY)?.unwrap_or(Vec3::ZERO);
-    let to = r.vec3("to", Bounds::ANY)?.unwrap_or(from - Vec3::Y);
+    // A frame's `from` has no default: `read_frame` requires it.
+    let from = r.vec3("from")?;
+    let to = r.vec3_opt("to")?.unwrap_or(from - glam::Vec3::Y);
     let axis = to - from;
     if axis.try_normalize().is_none() {
         return Err(error_at_first(
@@ -82,7 +107,7 @@ pub(crate) fn read_placement(r: &mut TableReader<'_>, what: &str) -> Result<Plac
             up
         }
     };
-    Ok(Placement::LookAt { from, to, up })
+    Ok(lightrig::Placement::LookAt { from, to, up })
 }
 
 /// The frame keys ([`FRAME_KEYS`]) of a `[[shadow]]` (`what` = "a shadow
@@ -105,15 +130,7 @@ pub(crate) fn read_frame(r: &mut TableReader<'_>, what: &str) -> Result<Option<F
             )));
     }
     let placement = read_placement(r, what)?;
-    let projection = r
-        .word(
-            "projection",
-            &[
-                ("perspective", Projection::Perspective),
-                ("parallel", Projection::Parallel),
-            ],
-        )?
-        .unwrap_or(Projection::Perspective);
+    let projection = r.word_or_default("projection", &PROJECTIONS)?;
     if r.has("angle") {
         if let Some(k) = ["width", "height"].iter().find(|k| r.has(k)) {
             return Err(r.conflict(
@@ -132,11 +149,10 @@ pub(crate) fn read_frame(r: &mut TableReader<'_>, what: &str) -> Result<Option<F
                 .with_help("give the window's half-size in world units: `width` and `height`"));
         }
     }
-    let window = Bounds::POSITIVE;
-    let half_size = match r.f32("angle", Bounds::new(0.0, true, 90.0, true).unit("degrees"))? {
-        Some(deg) => Some(Vec2::splat(deg.to_radians().tan())),
-        None => match (r.f32("width", window)?, r.f32("height", window)?) {
-            (Some(w), Some(h)) => Some(Vec2::new(w, h)),
+    let half_size = match r.number_opt("angle")? {
+        Some(deg) => Some(glam::Vec2::splat(deg.to_radians().tan())),
+        None => match (r.number_opt("width")?, r.number_opt("height")?) {
+            (Some(w), Some(h)) => Some(glam::Vec2::new(w, h)),
             (None, None) => None,
             (Some(_), None) => {
                 return Err(r.missing("height", "the window's half-height; `width` needs it"))
@@ -146,11 +162,7 @@ pub(crate) fn read_frame(r: &mut TableReader<'_>, what: &str) -> Result<Option<F
             }
         },
     };
-    let shear = r
-        .take("shear")
-        .map(|v| v.vec2(Bounds::ANY))
-        .transpose()?
-        .unwrap_or(Vec2::ZERO);
+    let shear = r.vec2("shear")?;
     Ok(Some(FrameDesc {
         placement,
         projection,

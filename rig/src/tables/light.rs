@@ -4,11 +4,14 @@
 
 use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
-use super::super::reader::{closest, Arity, Bounds, TableReader, TableSpec};
+use super::super::reader::{closest, Arity, TableReader, TableSpec};
 use super::frame::read_placement;
 use super::{error_at_first, read_edges, read_side_edges, EDGE_CURVES, LAMP_EDGE_KEYS};
 use crate::document::Document;
-use glam::Vec2;
+use crate::keys::default::{boolean, color, integer, names, number, vec2, vec3, word};
+use crate::keys::Group::*;
+use crate::keys::KeyKind::{Bool, Color, Globs, Names, Transform, Vec2, Vec3, Word};
+use crate::keys::{int, key, name_key, range, words, KeyInfo, NON_NEG, POSITIVE, UNIT};
 use lightrig::{CutParams, EdgeCurve, LightDesc, LightParams, Rays, ShapeParams};
 
 /// Names a light may not have: the EXR layers of the output
@@ -50,64 +53,112 @@ const SHAPE_KEYS: [&str; 19] = [
     "lamp_bottom_edge",
 ];
 
+/// What a shape is: a superellipse, or none (the light fills all of
+/// space).
+const SHAPES: [(&str, bool); 2] = [("superellipse", true), ("none", false)];
+
+#[derive(Clone, Copy)]
+enum RayKind {
+    Radial,
+    Parallel,
+}
+
+const RAYS: [(&str, RayKind); 2] = [("radial", RayKind::Radial), ("parallel", RayKind::Parallel)];
+
+/// Every key of a light, grouped as the paper's sections (and
+/// `docs/rig-format.md`'s headings).
+const KEYS: &[KeyInfo] = &[
+    name_key("unique among lights in a file; not empty, no `.`, not a reserved EXR layer name"),
+    key("enabled", Selection, Bool, boolean(true), "", "`false` mutes the light"),
+    key("from", Placement, Vec3, vec3([0.0, 0.0, 0.0]), "world units", "the apex, world"),
+    key("to", Placement, Vec3, None, "world units",
+        "the aim point, world; != `from`; default `from + [0, -1, 0]` (straight down)"),
+    key("up", Placement, Vec3, None, "",
+        "roll reference, not parallel to the axis; default [0, 1, 0], or [0, 0, -1] when the axis is vertical"),
+    key("transform", Placement, Transform, None, "",
+        "`world_from_light`, 4 rows of 4 numbers, row-major, affine and invertible; not with `from`/`to`/`up`"),
+    key("shape", Shape, Word(&words(&SHAPES)), word("superellipse"), "",
+        "`\"none\"` makes a light with no shape, which fills all of space"),
+    key("width", Shape, NON_NEG, number(0.5), "",
+        "inner half-width at z = 1 (tangent of the half-angle), >= 0"),
+    key("height", Shape, NON_NEG, number(0.5), "", "inner half-height at z = 1, >= 0"),
+    key("angle", Shape, range(0.0, false, 90.0, false), None, "degrees",
+        "half-angle in (0, 90): sets `width = height = tan(angle)`; not with `width`/`height`"),
+    key("width_edge", Shape, NON_NEG, number(0.1), "",
+        "soft zone outside the inner curve on the left and right, at z = 1, >= 0"),
+    key("height_edge", Shape, NON_NEG, number(0.1), "", "soft zone on the top and bottom, >= 0"),
+    key("left_edge", Shape, NON_NEG, None, "", "the left (+x) soft zone, >= 0; default `width_edge`"),
+    key("right_edge", Shape, NON_NEG, None, "", "the right (-x) soft zone, >= 0; default `width_edge`"),
+    key("top_edge", Shape, NON_NEG, None, "", "the top (+y) soft zone, >= 0; default `height_edge`"),
+    key("bottom_edge", Shape, NON_NEG, None, "", "the bottom (-y) soft zone, >= 0; default `height_edge`"),
+    key("roundness", Shape, UNIT, number(1.0), "", "d in [0, 1]: 1 an ellipse, 0 a rectangle"),
+    key("edge_curve", Shape, Word(&words(&EDGE_CURVES)), word("smoothstep"), "",
+        "the curve of the soft edges and of the cuton/cutoff zones"),
+    key("shear", Shape, Vec2, vec2([0.0, 0.0]), "",
+        "centre offset on the z = 1 plane (window and doorway effects)"),
+    key("lamp_width", Shape, NON_NEG, number(0.0), "light-space units",
+        "half-width of the lamp face at z = 0 (a truncated pyramid), >= 0"),
+    key("lamp_height", Shape, NON_NEG, number(0.0), "light-space units",
+        "half-height of the lamp face at z = 0, >= 0"),
+    key("lamp_width_edge", Shape, NON_NEG, number(0.0), "light-space units",
+        "soft zone of the lamp face on the left and right, at z = 0, >= 0"),
+    key("lamp_height_edge", Shape, NON_NEG, number(0.0), "light-space units",
+        "soft zone of the lamp face on the top and bottom, >= 0"),
+    key("lamp_left_edge", Shape, NON_NEG, None, "light-space units",
+        "the lamp face's left soft zone, >= 0; default `lamp_width_edge`"),
+    key("lamp_right_edge", Shape, NON_NEG, None, "light-space units",
+        "the lamp face's right soft zone, >= 0; default `lamp_width_edge`"),
+    key("lamp_top_edge", Shape, NON_NEG, None, "light-space units",
+        "the lamp face's top soft zone, >= 0; default `lamp_height_edge`"),
+    key("lamp_bottom_edge", Shape, NON_NEG, None, "light-space units",
+        "the lamp face's bottom soft zone, >= 0; default `lamp_height_edge`"),
+    key("cuton", Cut, NON_NEG, None, "light-space units", "near truncation along the axis, >= 0; none when absent"),
+    key("cuton_edge", Cut, NON_NEG, number(0.0), "light-space units",
+        "width of the soft zone before `cuton`, >= 0"),
+    key("cutoff", Cut, POSITIVE, None, "light-space units",
+        "far truncation, > 0, beyond `cuton`; none when absent"),
+    key("cutoff_edge", Cut, NON_NEG, number(0.0), "light-space units",
+        "width of the soft zone after `cutoff`, >= 0"),
+    key("beam_distribution", Dropoff, NON_NEG, number(0.0), "",
+        "exponent n >= 0 of the normalized cosine across the beam; 0 = none"),
+    key("falloff", Dropoff, NON_NEG, number(0.0), "", "distance-falloff exponent alpha >= 0; 0 = none"),
+    key("falloff_distance", Dropoff, POSITIVE, number(1.0), "light-space units", "canonical distance L > 0"),
+    key("max_intensity", Dropoff, POSITIVE, None, "",
+        "M > 0, the smooth clamp's value at distance 0; default 2 × `intensity`"),
+    key("intensity", Properties, NON_NEG, number(1.0), "",
+        "K >= 0: at distance L with falloff, everywhere without"),
+    key("intensity_at", Properties, Vec3, None, "world units",
+        "world point that receives exactly `intensity`; none when absent"),
+    key("color", Properties, Color, color([1.0, 1.0, 1.0]), "", "linear RGB, >= 0"),
+    key("ultraviolet", Properties, NON_NEG, number(0.0), "", "the extra \"ultraviolet\" channel, >= 0"),
+    key("id", Properties, int(i64::MIN, i64::MAX), integer(0), "",
+        "a light id materials may react to; several lights may share one"),
+    key("ambient", Properties, NON_NEG, number(0.0), "", "scale of the ambient effect, >= 0"),
+    key("diffuse", Properties, NON_NEG, number(1.0), "", "scale of the diffuse effect, >= 0"),
+    key("specular", Properties, NON_NEG, number(1.0), "", "scale of the specular effect, >= 0"),
+    key("rays", Direction, Word(&words(&RAYS)), word("radial"), "",
+        "rays from the apex, or parallel to the axis"),
+    key("ray_direction", Direction, Vec3, None, "",
+        "world direction the light travels (non-zero): parallel rays along it; not with `rays = \"radial\"`"),
+    key("blockers", Blockers, Names { table: "blocker" }, names(&[]), "",
+        "names of `[[blocker]]` tables, applied in order"),
+    key("shadows", Shadows, Names { table: "shadow" }, names(&[]), "",
+        "names of `[[shadow]]` tables whose volumes of darkness inhibit this light"),
+    key("textures", Textures, Names { table: "texture" }, names(&[]), "",
+        "names of `[[texture]]` tables projected through this light, in order"),
+    key("include", Selection, Globs, names(&["*"]), "", "object names the light lights"),
+    key("exclude", Selection, Globs, names(&[]), "", "object names it does not light"),
+    key("fog", Fog, Bool, boolean(true), "", "whether the light scatters in the scene's `[fog]`"),
+    key("fog_scale", Fog, NON_NEG, number(1.0), "",
+        "scale of the light's fog contribution, >= 0; not with `fog = false`"),
+    key("surfaces", Fog, Bool, boolean(true), "",
+        "whether the light illuminates surfaces; `false` makes a fog-only light"),
+];
+
 pub(crate) const SPEC: TableSpec = TableSpec {
     name: "light",
     arity: Arity::Named,
-    keys: &[
-        "name",
-        "enabled",
-        "from",
-        "to",
-        "up",
-        "transform",
-        "shape",
-        "width",
-        "height",
-        "angle",
-        "width_edge",
-        "height_edge",
-        "left_edge",
-        "right_edge",
-        "top_edge",
-        "bottom_edge",
-        "roundness",
-        "edge_curve",
-        "shear",
-        "lamp_width",
-        "lamp_height",
-        "lamp_width_edge",
-        "lamp_height_edge",
-        "lamp_left_edge",
-        "lamp_right_edge",
-        "lamp_top_edge",
-        "lamp_bottom_edge",
-        "cuton",
-        "cuton_edge",
-        "cutoff",
-        "cutoff_edge",
-        "beam_distribution",
-        "falloff",
-        "falloff_distance",
-        "max_intensity",
-        "intensity",
-        "intensity_at",
-        "color",
-        "ultraviolet",
-        "id",
-        "ambient",
-        "diffuse",
-        "specular",
-        "rays",
-        "ray_direction",
-        "blockers",
-        "shadows",
-        "textures",
-        "include",
-        "exclude",
-        "fog",
-        "fog_scale",
-        "surfaces",
-    ],
+    keys: KEYS,
     supersedes,
 };
 
@@ -134,12 +185,10 @@ fn supersedes(key: &str, value: &Node) -> &'static [&'static str] {
 pub(crate) fn read(mut r: TableReader<'_>, doc: &Document) -> Result<LightDesc, Error> {
     let name = r.name().to_owned();
     check_name(&r, &name)?;
-    let enabled = r.bool_or("enabled", true)?;
+    let enabled = r.boolean("enabled")?;
     let placement = read_placement(&mut r, "a light")?;
-    let shaped = r
-        .word("shape", &[("superellipse", true), ("none", false)])?
-        .unwrap_or(true);
-    let edge_curve = r.word("edge_curve", &EDGE_CURVES)?.unwrap_or_default();
+    let shaped = r.word_or_default("shape", &SHAPES)?;
+    let edge_curve = r.word_or_default("edge_curve", &EDGE_CURVES)?;
     let shape = if shaped {
         Some(read_shape(&mut r, edge_curve)?)
     } else {
@@ -155,24 +204,18 @@ pub(crate) fn read(mut r: TableReader<'_>, doc: &Document) -> Result<LightDesc, 
         None
     };
     let cut = read_cut(&mut r, edge_curve)?;
-    let d = LightParams::default();
-    let n = Bounds::NON_NEG;
-    let beam_distribution = r.f32_or("beam_distribution", n, d.beam_distribution)?;
-    let falloff = r.f32_or("falloff", n, d.falloff)?;
-    let falloff_distance = r.f32_or("falloff_distance", Bounds::POSITIVE, d.falloff_distance)?;
-    let max_intensity = r.f32("max_intensity", Bounds::POSITIVE)?;
-    let intensity = r.f32_or("intensity", n, d.intensity)?;
-    let intensity_at = r.vec3("intensity_at", Bounds::ANY)?;
-    let color = r.color_or("color", d.color)?;
-    let ultraviolet = r.f32_or("ultraviolet", n, d.ultraviolet)?;
-    let id = r
-        .take("id")
-        .map(|v| v.int(i64::MIN, i64::MAX))
-        .transpose()?
-        .unwrap_or(d.id);
-    let ambient = r.f32_or("ambient", n, d.ambient)?;
-    let diffuse = r.f32_or("diffuse", n, d.diffuse)?;
-    let specular = r.f32_or("specular", n, d.specular)?;
+    let beam_distribution = r.number("beam_distribution")?;
+    let falloff = r.number("falloff")?;
+    let falloff_distance = r.number("falloff_distance")?;
+    let max_intensity = r.number_opt("max_intensity")?;
+    let intensity = r.number("intensity")?;
+    let intensity_at = r.vec3_opt("intensity_at")?;
+    let color = r.color("color")?;
+    let ultraviolet = r.number("ultraviolet")?;
+    let id = r.integer("id")?;
+    let ambient = r.number("ambient")?;
+    let diffuse = r.number("diffuse")?;
+    let specular = r.number("specular")?;
     let rays = read_rays(&mut r)?;
     let blocker_names: Vec<&str> = doc.blockers.iter().map(|b| b.name.as_str()).collect();
     let blockers = read_refs(&mut r, "blockers", "blocker", &blocker_names)?;
@@ -180,8 +223,8 @@ pub(crate) fn read(mut r: TableReader<'_>, doc: &Document) -> Result<LightDesc, 
     let shadows = read_refs(&mut r, "shadows", "shadow", &shadow_names)?;
     let texture_names: Vec<&str> = doc.textures.iter().map(|t| t.name.as_str()).collect();
     let textures = read_refs(&mut r, "textures", "texture", &texture_names)?;
-    let include = r.globs_or("include", &["*"])?;
-    let exclude = r.globs_or("exclude", &[])?;
+    let include = r.globs("include")?;
+    let exclude = r.globs("exclude")?;
     let (fog, fog_scale, surfaces) = read_fog_switches(&mut r)?;
     r.finish()?;
     Ok(LightDesc {
@@ -238,8 +281,6 @@ fn check_name(r: &TableReader<'_>, name: &str) -> Result<(), Error> {
 }
 
 fn read_shape(r: &mut TableReader<'_>, edge_curve: EdgeCurve) -> Result<ShapeParams, Error> {
-    let d = ShapeParams::default();
-    let n = Bounds::NON_NEG;
     if r.has("angle") {
         if let Some(k) = ["width", "height"].iter().find(|k| r.has(k)) {
             return Err(r.conflict(
@@ -249,27 +290,19 @@ fn read_shape(r: &mut TableReader<'_>, edge_curve: EdgeCurve) -> Result<ShapePar
             ));
         }
     }
-    let (width, height) =
-        match r.f32("angle", Bounds::new(0.0, true, 90.0, true).unit("degrees"))? {
-            Some(deg) => {
-                let t = deg.to_radians().tan();
-                (t, t)
-            }
-            None => (
-                r.f32_or("width", n, d.width)?,
-                r.f32_or("height", n, d.height)?,
-            ),
-        };
-    let edges = read_edges(r, d.edges.left)?;
-    let roundness = r.f32_or("roundness", Bounds::UNIT, d.roundness)?;
-    let shear = r
-        .take("shear")
-        .map(|v| v.vec2(Bounds::ANY))
-        .transpose()?
-        .unwrap_or(Vec2::ZERO);
-    let lamp_width = r.f32_or("lamp_width", n, d.lamp_width)?;
-    let lamp_height = r.f32_or("lamp_height", n, d.lamp_height)?;
-    let lamp_edges = read_side_edges(r, LAMP_EDGE_KEYS, 0.0)?;
+    let (width, height) = match r.number_opt("angle")? {
+        Some(deg) => {
+            let t = deg.to_radians().tan();
+            (t, t)
+        }
+        None => (r.number("width")?, r.number("height")?),
+    };
+    let edges = read_edges(r)?;
+    let roundness = r.number("roundness")?;
+    let shear = r.vec2("shear")?;
+    let lamp_width = r.number("lamp_width")?;
+    let lamp_height = r.number("lamp_height")?;
+    let lamp_edges = read_side_edges(r, LAMP_EDGE_KEYS)?;
     Ok(ShapeParams {
         width,
         height,
@@ -284,11 +317,10 @@ fn read_shape(r: &mut TableReader<'_>, edge_curve: EdgeCurve) -> Result<ShapePar
 }
 
 fn read_cut(r: &mut TableReader<'_>, edge_curve: EdgeCurve) -> Result<CutParams, Error> {
-    let n = Bounds::NON_NEG;
-    let cuton = r.f32("cuton", n)?;
-    let cuton_edge = r.f32_or("cuton_edge", n, 0.0)?;
-    let cutoff = r.f32("cutoff", Bounds::POSITIVE)?;
-    let cutoff_edge = r.f32_or("cutoff_edge", n, 0.0)?;
+    let cuton = r.number_opt("cuton")?;
+    let cuton_edge = r.number("cuton_edge")?;
+    let cutoff = r.number_opt("cutoff")?;
+    let cutoff_edge = r.number("cutoff_edge")?;
     if let (Some(on), Some(off)) = (cuton, cutoff) {
         if off <= on {
             return Err(error_at_first(
@@ -308,17 +340,8 @@ fn read_cut(r: &mut TableReader<'_>, edge_curve: EdgeCurve) -> Result<CutParams,
     })
 }
 
-#[derive(Clone, Copy)]
-enum RayKind {
-    Radial,
-    Parallel,
-}
-
 fn read_rays(r: &mut TableReader<'_>) -> Result<Rays, Error> {
-    let kind = r.word(
-        "rays",
-        &[("radial", RayKind::Radial), ("parallel", RayKind::Parallel)],
-    )?;
+    let kind = r.word("rays", &RAYS)?;
     let direction = r.direction("ray_direction")?;
     Ok(match (kind, direction) {
         (Some(RayKind::Radial), Some(_)) => {
@@ -338,8 +361,7 @@ fn read_rays(r: &mut TableReader<'_>) -> Result<Rays, Error> {
 /// surfaces nor fog is a conflict (`enabled = false` mutes a light), and so
 /// is a fog scale on a light that does not scatter in fog.
 fn read_fog_switches(r: &mut TableReader<'_>) -> Result<(bool, f32, bool), Error> {
-    let d = LightDesc::default();
-    let fog = r.bool_or("fog", d.fog)?;
+    let fog = r.boolean("fog")?;
     if !fog && r.has("fog_scale") {
         return Err(r.conflict(
             "fog_scale",
@@ -347,8 +369,8 @@ fn read_fog_switches(r: &mut TableReader<'_>) -> Result<(bool, f32, bool), Error
             "the light does not scatter in fog",
         ));
     }
-    let fog_scale = r.f32_or("fog_scale", Bounds::NON_NEG, d.fog_scale)?;
-    let surfaces = r.bool_or("surfaces", d.surfaces)?;
+    let fog_scale = r.number("fog_scale")?;
+    let surfaces = r.boolean("surfaces")?;
     if !fog && !surfaces {
         return Err(r
             .conflict(

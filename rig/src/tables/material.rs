@@ -4,39 +4,113 @@
 use super::super::error::{Error, ErrorKind};
 use super::super::reader::{supersedes_nothing, Arity, Bounds, TableReader, TableSpec};
 use crate::document::{LightResponse, MaterialDesc};
+use crate::keys::default::{color, number};
+use crate::keys::Group::Other;
+use crate::keys::KeyKind::{Color, Toml};
+use crate::keys::{key, name_key, range, KeyInfo, NON_NEG};
 use std::collections::BTreeMap;
+
+const KEYS: &[KeyInfo] = &[
+    name_key("unique among materials in a file"),
+    key(
+        "color",
+        Other,
+        Color,
+        color([0.8, 0.8, 0.8]),
+        "",
+        "surface color, >= 0",
+    ),
+    key(
+        "ka",
+        Other,
+        NON_NEG,
+        number(1.0),
+        "",
+        "ambient coefficient, >= 0",
+    ),
+    key(
+        "kd",
+        Other,
+        NON_NEG,
+        number(1.0),
+        "",
+        "diffuse coefficient, >= 0",
+    ),
+    key(
+        "ks",
+        Other,
+        NON_NEG,
+        number(0.0),
+        "",
+        "specular coefficient, >= 0",
+    ),
+    key(
+        "roughness",
+        Other,
+        range(0.0, false, 1.0, true),
+        number(0.1),
+        "",
+        "specular roughness, in (0, 1]",
+    ),
+    key(
+        "specular_color",
+        Other,
+        Color,
+        color([1.0, 1.0, 1.0]),
+        "",
+        "color of the highlight, >= 0",
+    ),
+    key(
+        "fluorescence",
+        Other,
+        Color,
+        color([0.0, 0.0, 0.0]),
+        "",
+        "color emitted per unit of incident ultraviolet, >= 0",
+    ),
+    key(
+        "light_gain",
+        Other,
+        Toml,
+        None,
+        "",
+        "table of light id → gain >= 0, `{ 2 = 0.5 }`; none is 1 for every id",
+    ),
+    key(
+        "light_tint",
+        Other,
+        Toml,
+        None,
+        "",
+        "table of light id → [r, g, b] >= 0, `{ 2 = [1, 0.6, 0.4] }`; none is white",
+    ),
+    key(
+        "only_light_ids",
+        Other,
+        Toml,
+        None,
+        "",
+        "an integer or an array of integers: the material responds only to lights with these ids",
+    ),
+];
 
 pub(crate) const SPEC: TableSpec = TableSpec {
     name: "material",
     arity: Arity::Named,
-    keys: &[
-        "name",
-        "color",
-        "ka",
-        "kd",
-        "ks",
-        "roughness",
-        "specular_color",
-        "fluorescence",
-        "light_gain",
-        "light_tint",
-        "only_light_ids",
-    ],
+    keys: KEYS,
     supersedes: supersedes_nothing,
 };
 
 pub(crate) fn read(mut r: TableReader<'_>) -> Result<MaterialDesc, Error> {
-    let d = MaterialDesc::default();
-    let b = Bounds::NON_NEG;
     let m = MaterialDesc {
         name: r.name().to_owned(),
-        color: r.color_or("color", d.color)?,
-        ka: r.f32_or("ka", b, d.ka)?,
-        kd: r.f32_or("kd", b, d.kd)?,
-        ks: r.f32_or("ks", b, d.ks)?,
-        roughness: r.f32_or("roughness", Bounds::new(0.0, true, 1.0, false), d.roughness)?,
-        specular_color: r.color_or("specular_color", d.specular_color)?,
-        fluorescence: r.color_or("fluorescence", d.fluorescence)?,
+        color: r.color("color")?,
+        ka: r.number("ka")?,
+        kd: r.number("kd")?,
+        ks: r.number("ks")?,
+        roughness: r.number("roughness")?,
+        specular_color: r.color("specular_color")?,
+        fluorescence: r.color("fluorescence")?,
         light_response: read_light_response(&mut r)?,
     };
     r.finish()?;

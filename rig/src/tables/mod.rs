@@ -15,7 +15,7 @@ pub(crate) mod texture;
 pub(crate) mod transform;
 
 use super::error::{Error, ErrorKind};
-use super::reader::{Bounds, TableReader};
+use super::reader::TableReader;
 use glam::Vec3;
 use lightrig::{EdgeCurve, SideEdges};
 use std::path::{Path, PathBuf};
@@ -27,11 +27,11 @@ pub(crate) const EDGE_CURVES: [(&str, EdgeCurve); 3] = [
     (EdgeCurve::Smootherstep.name(), EdgeCurve::Smootherstep),
 ];
 
-/// Reads `width_edge`/`height_edge` (both sides of each axis, default
-/// `default`) and the per-side overrides `left_edge`, `right_edge`,
-/// `top_edge`, `bottom_edge`; every one >= 0.
-pub(crate) fn read_edges(r: &mut TableReader<'_>, default: f32) -> Result<SideEdges, Error> {
-    read_side_edges(r, EDGE_KEYS, default)
+/// Reads `width_edge`/`height_edge` (both sides of each axis) and the
+/// per-side overrides `left_edge`, `right_edge`, `top_edge`,
+/// `bottom_edge`; ranges and defaults from the table of keys.
+pub(crate) fn read_edges(r: &mut TableReader<'_>) -> Result<SideEdges, Error> {
+    read_side_edges(r, EDGE_KEYS)
 }
 
 /// The keys of one set of soft edges: both sides of each axis, then the
@@ -66,16 +66,11 @@ pub(crate) const LAMP_EDGE_KEYS: EdgeKeys = EdgeKeys {
     bottom: "lamp_bottom_edge",
 };
 
-/// Reads the edges named by `keys`: the two axis keys (default
-/// `default`), then each per-side override; every one >= 0.
-pub(crate) fn read_side_edges(
-    r: &mut TableReader<'_>,
-    keys: EdgeKeys,
-    default: f32,
-) -> Result<SideEdges, Error> {
-    let b = Bounds::NON_NEG;
-    let width_edge = r.f32_or(keys.width, b, default)?;
-    let height_edge = r.f32_or(keys.height, b, default)?;
+/// Reads the edges named by `keys`: the two axis keys (with their
+/// defaults), then each per-side override (default: its axis key).
+pub(crate) fn read_side_edges(r: &mut TableReader<'_>, keys: EdgeKeys) -> Result<SideEdges, Error> {
+    let width_edge = r.number(keys.width)?;
+    let height_edge = r.number(keys.height)?;
     let mut edges = SideEdges::symmetric(width_edge, height_edge);
     for (key, side) in [
         (keys.left, &mut edges.left),
@@ -83,7 +78,7 @@ pub(crate) fn read_side_edges(
         (keys.top, &mut edges.top),
         (keys.bottom, &mut edges.bottom),
     ] {
-        if let Some(x) = r.f32(key, b)? {
+        if let Some(x) = r.number_opt(key)? {
             *side = x;
         }
     }

@@ -3,32 +3,42 @@
 
 use super::super::error::{Error, ErrorKind};
 use super::super::node::Node;
-use super::super::reader::{closest, Arity, Bounds, TableReader, TableSpec, Val};
+use super::super::reader::{closest, Arity, TableReader, TableSpec, Val};
 use crate::document::{Geometry, MaterialDesc, ObjectDesc, ObjectTransform, Primitive};
-use glam::Vec3;
+use crate::keys::default::{boolean, names, vec3};
+use crate::keys::Group::{Other, Placement};
+use crate::keys::KeyKind::{Bool, Globs, Names, Path, Vec3, Word};
+use crate::keys::{key, name_key, words, KeyInfo, POSITIVE};
 
 /// The size keys of the primitives.
 const PRIMITIVE_KEYS: [&str; 5] = ["size", "radius", "height", "major_radius", "minor_radius"];
 
+const KEYS: &[KeyInfo] = &[
+    name_key("unique among objects in a file; what light-selection globs match"),
+    key("primitive", Other, Word(&words(&KINDS)), None, "",
+        "a built-in shape; an object has a `primitive` or a `mesh`"),
+    key("mesh", Other, Path, None, "", "a .obj, .gltf or .glb file, relative to this file"),
+    key("size", Other, POSITIVE, None, "world units",
+        "a plane's side (default 1), or a box's extents, a number or [x, y, z] (default [1, 1, 1]); > 0"),
+    key("radius", Other, POSITIVE, None, "world units",
+        "of a sphere, cylinder, cone or disk, > 0; default 0.5"),
+    key("height", Other, POSITIVE, None, "world units", "of a cylinder or cone, > 0; default 1"),
+    key("major_radius", Other, POSITIVE, None, "world units", "of a torus, > 0; default 0.5"),
+    key("minor_radius", Other, POSITIVE, None, "world units", "of a torus, > 0; default 0.15"),
+    key("translate", Placement, Vec3, vec3([0.0, 0.0, 0.0]), "world units", "the object's position"),
+    key("rotate", Placement, Vec3, vec3([0.0, 0.0, 0.0]), "degrees", "about X, then Y, then Z"),
+    key("scale", Placement, Vec3, vec3([1.0, 1.0, 1.0]), "",
+        "a number or [x, y, z], non-zero on every axis (negative mirrors)"),
+    key("material", Other, Names { table: "material" }, None, "",
+        "name of a `[[material]]`; default the default material (or a mesh's own)"),
+    key("casts_shadows", Other, Bool, boolean(true), "", "whether it appears in shadows"),
+    key("ignore_lights", Other, Globs, names(&[]), "", "light names this object ignores"),
+];
+
 pub(crate) const SPEC: TableSpec = TableSpec {
     name: "object",
     arity: Arity::Named,
-    keys: &[
-        "name",
-        "primitive",
-        "mesh",
-        "size",
-        "radius",
-        "height",
-        "major_radius",
-        "minor_radius",
-        "translate",
-        "rotate",
-        "scale",
-        "material",
-        "casts_shadows",
-        "ignore_lights",
-    ],
+    keys: KEYS,
     supersedes,
 };
 
@@ -96,14 +106,13 @@ pub(crate) fn read(
     materials: &[MaterialDesc],
 ) -> Result<ObjectDesc, Error> {
     let geometry = read_geometry(&mut r)?;
-    let translate = r.vec3("translate", Bounds::ANY)?.unwrap_or(Vec3::ZERO);
-    let rotate = r.vec3("rotate", Bounds::ANY)?.map_or(Vec3::ZERO, |deg| {
-        Vec3::new(deg.x.to_radians(), deg.y.to_radians(), deg.z.to_radians())
-    });
+    let translate = r.vec3("translate")?;
+    let deg = r.vec3("rotate")?;
+    let rotate = glam::Vec3::new(deg.x.to_radians(), deg.y.to_radians(), deg.z.to_radians());
     let scale = match r.take("scale") {
-        None => Vec3::ONE,
+        None => r.default_vec3("scale")?,
         Some(v) => {
-            let s = v.scalar_or_vec3(Bounds::ANY)?;
+            let s = v.scalar_or_vec3(super::super::reader::Bounds::ANY)?;
             if s.x == 0.0 || s.y == 0.0 || s.z == 0.0 {
                 return Err(v.error(
                     ErrorKind::OutOfRange,
@@ -117,8 +126,8 @@ pub(crate) fn read(
         None => None,
         Some(v) => Some(material_ref(&v, materials)?),
     };
-    let casts_shadows = r.bool_or("casts_shadows", true)?;
-    let ignore_lights = r.globs_or("ignore_lights", &[])?;
+    let casts_shadows = r.boolean("casts_shadows")?;
+    let ignore_lights = r.globs("ignore_lights")?;
     let object = ObjectDesc {
         name: r.name().to_owned(),
         geometry,
@@ -215,36 +224,40 @@ fn read_primitive(r: &mut TableReader<'_>, kind: Kind) -> Result<Geometry, Error
             )
             .with_help(format!("a {} takes {}", kind.name(), takes.join(" and "))));
     }
-    let p = Bounds::POSITIVE;
+    // The sizes' defaults depend on the primitive (their rows have none).
+    let mut size = |key: &str, default: f32| Ok::<_, Error>(r.number_opt(key)?.unwrap_or(default));
     let primitive = match kind {
         Kind::Plane => Primitive::Plane {
-            size: r.f32_or("size", p, 1.0)?,
-        },
-        Kind::Box => Primitive::Box {
-            size: r
-                .take("size")
-                .map(|v| v.scalar_or_vec3(p))
-                .transpose()?
-                .unwrap_or(Vec3::ONE),
+            size: size("size", 1.0)?,
         },
         Kind::Sphere => Primitive::Sphere {
-            radius: r.f32_or("radius", p, 0.5)?,
+            radius: size("radius", 0.5)?,
         },
         Kind::Cylinder => Primitive::Cylinder {
-            radius: r.f32_or("radius", p, 0.5)?,
-            height: r.f32_or("height", p, 1.0)?,
+            radius: size("radius", 0.5)?,
+            height: size("height", 1.0)?,
         },
         Kind::Cone => Primitive::Cone {
-            radius: r.f32_or("radius", p, 0.5)?,
-            height: r.f32_or("height", p, 1.0)?,
+            radius: size("radius", 0.5)?,
+            height: size("height", 1.0)?,
         },
         Kind::Disk => Primitive::Disk {
-            radius: r.f32_or("radius", p, 0.5)?,
+            radius: size("radius", 0.5)?,
         },
         Kind::Torus => Primitive::Torus {
-            major_radius: r.f32_or("major_radius", p, 0.5)?,
-            minor_radius: r.f32_or("minor_radius", p, 0.15)?,
+            major_radius: size("major_radius", 0.5)?,
+            minor_radius: size("minor_radius", 0.15)?,
         },
+        Kind::Box => {
+            let bounds = r.bounds("size")?;
+            Primitive::Box {
+                size: r
+                    .take("size")
+                    .map(|v| v.scalar_or_vec3(bounds))
+                    .transpose()?
+                    .unwrap_or(glam::Vec3::ONE),
+            }
+        }
     };
     Ok(Geometry::Primitive(primitive))
 }

@@ -4,9 +4,12 @@
 use super::super::error::{Error, ErrorKind};
 use super::super::node::{Node, NodeKind};
 use super::super::reader::{Arity, Bounds, TableReader, TableSpec, Val};
-use super::frame::{frame_supersedes, read_frame};
+use super::frame::{frame_supersedes, read_frame, FRAME};
 use super::read_path;
-use glam::Vec2;
+use crate::keys::default::{boolean, integer, number, text, vec2, word};
+use crate::keys::Group::Other;
+use crate::keys::KeyKind::{Bool, Path, Text, Vec2, Word};
+use crate::keys::{int, join, key, name_key, required, words, KeyInfo, NON_NEG, POSITIVE, UNIT};
 use lightrig::{Channel, ColorSpace, NoiseMode, TextureDesc, TextureKind, Wrap};
 
 /// The keys that belong to some kinds only (every other key is common).
@@ -23,43 +26,7 @@ const KIND_KEYS: [&str; 9] = [
 ];
 
 /// The most octaves of a noise texture.
-const MAX_OCTAVES: u32 = 8;
-
-pub(crate) const SPEC: TableSpec = TableSpec {
-    name: "texture",
-    arity: Arity::Named,
-    keys: &[
-        "name",
-        "kind",
-        "file",
-        "channel",
-        "invert",
-        "color_space",
-        "amplitude",
-        "frequency",
-        "octaves",
-        "seed",
-        "mode",
-        "intensity",
-        "wrap",
-        "scale",
-        "offset",
-        "near_blur",
-        "far_blur",
-        "near_depth",
-        "far_depth",
-        "from",
-        "to",
-        "up",
-        "transform",
-        "projection",
-        "width",
-        "height",
-        "angle",
-        "shear",
-    ],
-    supersedes,
-};
+const MAX_OCTAVES: i64 = 8;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Kind {
@@ -73,6 +40,63 @@ const KINDS: [(&str, Kind); 3] = [
     ("slide", Kind::Slide),
     ("noise", Kind::Noise),
 ];
+
+const COLOR_SPACES: [(&str, ColorSpace); 3] = [
+    ("auto", ColorSpace::Auto),
+    ("linear", ColorSpace::Linear),
+    ("srgb", ColorSpace::Srgb),
+];
+
+const MODES: [(&str, NoiseMode); 2] = [
+    ("intensity", NoiseMode::Intensity),
+    ("color", NoiseMode::Color),
+];
+
+const WRAPS: [(&str, Wrap); 3] = [
+    ("clamp", Wrap::Clamp),
+    ("repeat", Wrap::Repeat),
+    ("black", Wrap::Black),
+];
+
+const HEAD: &[KeyInfo] = &[
+    name_key("unique among textures in a file"),
+    required("kind", Other, Word(&words(&KINDS)), "",
+        "a matte (cookie), a color image (slide) or 2D noise"),
+    key("file", Other, Path, None, "",
+        "a PNG, JPEG or EXR image, relative to this file; required for cookies and slides"),
+    key("channel", Other, Text, text("luminance"), "",
+        "the matte of a cookie: \"r\", \"g\", \"b\", \"a\", \"luminance\" or a channel name of the file"),
+    key("invert", Other, Bool, boolean(false), "", "a cookie's 1 − value"),
+    key("color_space", Other, Word(&words(&COLOR_SPACES)), word("auto"), "",
+        "how a cookie's or slide's stored values decode"),
+    key("amplitude", Other, UNIT, number(0.5), "", "noise: in [0, 1], the factor is max(0, 1 + amplitude · n)"),
+    key("frequency", Other, POSITIVE, number(4.0), "", "noise cells per (s, t) unit, > 0"),
+    key("octaves", Other, int(1, MAX_OCTAVES), integer(3), "", "octaves of fractal noise"),
+    key("seed", Other, int(0, u32::MAX as i64), integer(0), "", "the noise's seed"),
+    key("mode", Other, Word(&words(&MODES)), word("intensity"), "",
+        "one noise for R, G and B, or three"),
+    key("intensity", Other, UNIT, number(1.0), "", "in [0, 1]: how strongly it applies"),
+    key("wrap", Other, Word(&words(&WRAPS)), None, "",
+        "outside [0, 1]²; default \"black\" for cookies and slides, \"repeat\" for noise"),
+    key("scale", Other, Vec2, vec2([1.0, 1.0]), "",
+        "texture-space scale, a number or [s, t], non-zero (negative flips)"),
+    key("offset", Other, Vec2, vec2([0.0, 0.0]), "",
+        "texture-space offset; for noise, the noise's own offset"),
+    key("near_blur", Other, NON_NEG, number(0.0), "", "filter width at `near_depth`, (s, t) units, >= 0"),
+    key("far_blur", Other, NON_NEG, None, "",
+        "filter width at `far_depth`, >= 0; default `near_blur`"),
+    key("near_depth", Other, NON_NEG, number(0.0), "", "depth of `near_blur` along the axis, >= 0"),
+    key("far_depth", Other, NON_NEG, number(10.0), "", "depth of `far_blur`, beyond `near_depth`"),
+];
+
+const KEYS: [KeyInfo; 28] = join(&[HEAD, &FRAME]);
+
+pub(crate) const SPEC: TableSpec = TableSpec {
+    name: "texture",
+    arity: Arity::Named,
+    keys: &KEYS,
+    supersedes,
+};
 
 impl Kind {
     fn name(self) -> &'static str {
@@ -149,7 +173,7 @@ pub(crate) fn read(mut r: TableReader<'_>) -> Result<TextureDesc, Error> {
                 Some(v) => read_channel(&v)?,
                 None => Channel::Luminance,
             },
-            invert: r.bool_or("invert", false)?,
+            invert: r.boolean("invert")?,
         },
         Kind::Slide => TextureKind::Slide {
             file: required_file(&mut r)?,
@@ -157,55 +181,29 @@ pub(crate) fn read(mut r: TableReader<'_>) -> Result<TextureDesc, Error> {
         Kind::Noise => {
             // A noise's `offset` is its own (TextureKind::Noise::offset,
             // in (s, t) units, before the frequency); the texture's stays 0.
-            let offset = r.vec2_or("offset", Bounds::ANY, Vec2::ZERO)?;
+            let offset = r.vec2("offset")?;
             noise_offset = Some(offset);
             TextureKind::Noise {
-                amplitude: r.f32_or("amplitude", Bounds::UNIT, 0.5)?,
-                frequency: r.f32_or("frequency", Bounds::POSITIVE, 4.0)?,
+                amplitude: r.number("amplitude")?,
+                frequency: r.number("frequency")?,
                 offset,
-                octaves: r.u32_or("octaves", 1, MAX_OCTAVES, 3)?,
-                seed: r.u32_or("seed", 0, u32::MAX, 0)?,
-                mode: r
-                    .word(
-                        "mode",
-                        &[
-                            ("intensity", NoiseMode::Intensity),
-                            ("color", NoiseMode::Color),
-                        ],
-                    )?
-                    .unwrap_or_default(),
+                octaves: r.count("octaves")?,
+                seed: r.count("seed")?,
+                mode: r.word_or_default("mode", &MODES)?,
             }
         }
     };
-    let color_space = r
-        .word(
-            "color_space",
-            &[
-                ("auto", ColorSpace::Auto),
-                ("linear", ColorSpace::Linear),
-                ("srgb", ColorSpace::Srgb),
-            ],
-        )?
-        .unwrap_or_default();
+    let color_space = r.word_or_default("color_space", &COLOR_SPACES)?;
     let frame = read_frame(&mut r, "a texture frame")?;
-    let intensity = r.f32_or("intensity", Bounds::UNIT, 1.0)?;
+    let intensity = r.number("intensity")?;
     let default_wrap = if kind == Kind::Noise {
         Wrap::Repeat
     } else {
         Wrap::Black
     };
-    let wrap = r
-        .word(
-            "wrap",
-            &[
-                ("clamp", Wrap::Clamp),
-                ("repeat", Wrap::Repeat),
-                ("black", Wrap::Black),
-            ],
-        )?
-        .unwrap_or(default_wrap);
+    let wrap = r.word("wrap", &WRAPS)?.unwrap_or(default_wrap);
     let scale = match r.take("scale") {
-        None => Vec2::ONE,
+        None => r.default_vec2("scale")?,
         Some(v) => {
             let s = v.scalar_or_vec2(Bounds::ANY)?;
             if s.x == 0.0 || s.y == 0.0 {
@@ -218,15 +216,14 @@ pub(crate) fn read(mut r: TableReader<'_>) -> Result<TextureDesc, Error> {
         }
     };
     let offset = match noise_offset {
-        Some(_) => Vec2::ZERO,
-        None => r.vec2_or("offset", Bounds::ANY, Vec2::ZERO)?,
+        Some(_) => glam::Vec2::ZERO,
+        None => r.vec2("offset")?,
     };
-    let n = Bounds::NON_NEG;
-    let near_blur = r.f32_or("near_blur", n, 0.0)?;
-    let far_blur = r.f32_or("far_blur", n, near_blur)?;
-    let near_depth = r.f32_or("near_depth", n, 0.0)?;
+    let near_blur = r.number("near_blur")?;
+    let far_blur = r.number_opt("far_blur")?.unwrap_or(near_blur);
+    let near_depth = r.number("near_depth")?;
     let far_given = r.has("far_depth");
-    let far_depth = r.f32_or("far_depth", n, 10.0)?;
+    let far_depth = r.number("far_depth")?;
     if far_depth <= near_depth {
         let message = if far_given {
             format!("`far_depth` ({far_depth}) must be greater than `near_depth` ({near_depth})")

@@ -58,6 +58,15 @@
 //! map's file name may carry a frame number (`rain.####.png`,
 //! [`crate::anim::frame_path`]). Each frame is read independently.
 //!
+//! # The table of keys, and edits
+//! [`keys`] describes every key of every table (group, type, range,
+//! default, unit, doc): the reader takes each key's range and default
+//! from it, and `lightrig live` builds its panels from it. [`edit`]
+//! applies edits written as the file's own keys and values to the files a
+//! document is made of (the file each value comes from), keeping their
+//! comments and layout, validated by this reader, with undo, redo, atomic
+//! saves and reloads.
+//!
 //! # Light ids
 //! A light's `id` is what materials react to (section 2.7): a
 //! `[[material]]`'s `light_gain`, `light_tint` and `only_light_ids` become
@@ -105,7 +114,7 @@
 
 pub mod anim;
 pub mod document;
-// pub mod edit;
+pub mod edit;
 mod error;
 pub mod keys;
 mod load;
@@ -211,6 +220,12 @@ impl Sequence {
     fn read(path: Option<&Path>, text: Arc<str>) -> Result<Self, Error> {
         let mut loader = Loader::new();
         loader.load_root(path, text)?;
+        Self::from_loader(loader, path)
+    }
+
+    /// The sequence of what `loader` has read (the root from `path`):
+    /// reads and checks `[render]`.
+    fn from_loader(loader: Loader, path: Option<&Path>) -> Result<Self, Error> {
         let render = match loader.tables("render").first() {
             Some(t) => tables::render::read(TableReader::new(
                 &loader.sources,

@@ -47,16 +47,30 @@ pub(crate) struct Loader {
     /// Per entry of [`TABLES`], its merged tables in order of first
     /// definition (at most one for a single table).
     pub tables: Vec<Vec<RawTable>>,
+    /// The canonical path of each file of `sources` (by [`FileId`]); `None`
+    /// for a text without a path, or whose path does not resolve.
+    pub canonical: Vec<Option<PathBuf>>,
     /// Canonical paths of the files being read, outermost first.
     stack: Vec<PathBuf>,
+    /// Texts read instead of the disk's, by canonical path (the unsaved
+    /// texts of an edit session).
+    overlay: HashMap<PathBuf, Arc<str>>,
 }
 
 impl Loader {
     pub fn new() -> Self {
+        Self::with_overlay(HashMap::new())
+    }
+
+    /// A loader that reads an included file from `overlay` (by canonical
+    /// path) when it is there, from the disk otherwise.
+    pub fn with_overlay(overlay: HashMap<PathBuf, Arc<str>>) -> Self {
         Self {
             sources: Sources::default(),
             tables: TABLES.iter().map(|_| Vec::new()).collect(),
+            canonical: Vec::new(),
             stack: Vec::new(),
+            overlay,
         }
     }
 
@@ -71,14 +85,21 @@ impl Loader {
 
     /// Reads the root document.
     pub fn load_root(&mut self, path: Option<&Path>, text: Arc<str>) -> Result<(), Error> {
-        if let Some(canonical) = path.and_then(|p| p.canonicalize().ok()) {
-            self.stack.push(canonical);
+        let canonical = path.and_then(|p| p.canonicalize().ok());
+        if let Some(c) = &canonical {
+            self.stack.push(c.clone());
         }
-        self.load_text(path.map(Path::to_path_buf), text)
+        self.load_text(path.map(Path::to_path_buf), canonical, text)
     }
 
-    fn load_text(&mut self, path: Option<PathBuf>, text: Arc<str>) -> Result<(), Error> {
+    fn load_text(
+        &mut self,
+        path: Option<PathBuf>,
+        canonical: Option<PathBuf>,
+        text: Arc<str>,
+    ) -> Result<(), Error> {
         let file = self.sources.add(path, text.clone());
+        self.canonical.push(canonical);
         let root = parse_document(&self.sources, file, &text)?;
         let NodeKind::Table(entries) = root.kind else {
             return Ok(());
@@ -350,15 +371,18 @@ impl Loader {
                     format!("includes nested more than {MAX_INCLUDE_DEPTH} deep"),
                 ));
             }
-            let text = read_text(&path).map_err(|e| {
-                err(
-                    ErrorKind::Io,
-                    format!("cannot read `{}`: {e}", path.display()),
-                )
-                .with_io(e)
-            })?;
-            self.stack.push(canonical);
-            let result = self.load_text(Some(path), text);
+            let text = match self.overlay.get(&canonical) {
+                Some(text) => text.clone(),
+                None => read_text(&path).map_err(|e| {
+                    err(
+                        ErrorKind::Io,
+                        format!("cannot read `{}`: {e}", path.display()),
+                    )
+                    .with_io(e)
+                })?,
+            };
+            self.stack.push(canonical.clone());
+            let result = self.load_text(Some(path), Some(canonical), text);
             self.stack.pop();
             result?;
         }

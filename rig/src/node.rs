@@ -35,6 +35,13 @@ impl Sources {
         self.files.len() - 1
     }
 
+    /// The text of `file` (empty for an unknown id).
+    pub fn text(&self, file: FileId) -> Arc<str> {
+        self.files
+            .get(file)
+            .map_or_else(|| Arc::from(""), |f| f.text.clone())
+    }
+
     pub fn path(&self, file: FileId) -> Option<&Path> {
         self.files.get(file).and_then(|f| f.path.as_deref())
     }

@@ -593,3 +593,79 @@ fn edits_serialize_as_the_files_words() {
     let back: Edit = serde_json::from_value(json).unwrap();
     assert_eq!(back, e);
 }
+
+mod property {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Number keys of the light with the range [0, 1] inside theirs.
+    const KEYS: [&str; 8] = [
+        "intensity",
+        "roundness",
+        "falloff",
+        "width_edge",
+        "beam_distribution",
+        "ambient",
+        "cuton_edge",
+        "ultraviolet",
+    ];
+
+    /// The lines of `old` without any key of `keys` appear, in order, in
+    /// `new`: the edit changed nothing else.
+    fn keeps_other_lines(old: &str, new: &str, keys: &[&str]) -> bool {
+        let mut new_lines = new.lines();
+        old.lines()
+            .filter(|l| {
+                !keys
+                    .iter()
+                    .any(|k| l.trim_start().starts_with(&format!("{k} =")))
+            })
+            .all(|l| new_lines.any(|n| n == l))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        /// Any batch of valid edits to either light saves to files that read
+        /// as the session's document, with every other line kept.
+        #[test]
+        fn saved_edits_read_back_as_the_session_document(
+            edits in prop::collection::vec(
+                (prop::bool::ANY, 0..KEYS.len(), 0u32..=1000, prop::bool::ANY),
+                1..6,
+            )
+        ) {
+            let f = shot();
+            let mut s = f.open("shot.rig");
+            let batch: Vec<Edit> = edits
+                .iter()
+                .map(|&(rim, k, milli, drop)| {
+                    let name = if rim { "rim" } else { "key" };
+                    if drop {
+                        remove(name, KEYS[k])
+                    } else {
+                        light(name, KEYS[k], &format!("{}", f64::from(milli) / 1000.0))
+                    }
+                })
+                .collect();
+            let doc = s.apply(&batch).unwrap().clone();
+            s.save().unwrap();
+            prop_assert_eq!(&lightrig_rig::load(&f.path("shot.rig")).unwrap(), &doc);
+            for (name, old) in [("shot.rig", SHOT), ("base.rig", BASE)] {
+                prop_assert!(keeps_other_lines(old, &f.read(name), &KEYS), "{}", f.read(name));
+            }
+            // The last edit of each key wins.
+            for (rim, k, milli, drop) in edits.iter().rev() {
+                let light = &doc.lights[usize::from(*rim)];
+                if KEYS[*k] == "intensity" {
+                    let want = if *drop { None } else { Some(*milli as f32 / 1000.0) };
+                    if let Some(want) = want {
+                        prop_assert_eq!(light.params.intensity, want);
+                    }
+                    break;
+                }
+            }
+            prop_assert_eq!(f.listing(), vec!["base.rig", "shot.rig"]);
+        }
+    }
+}

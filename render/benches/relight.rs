@@ -114,7 +114,11 @@ fn bench_scene(c: &mut Criterion, name: &str, doc: Document) {
             })
         })
     });
-    let edge = key(&mut base.clone()).params.shape.expect("a shaped key").edges;
+    let edge = key(&mut base.clone())
+        .params
+        .shape
+        .expect("a shaped key")
+        .edges;
     group.bench_function("one light (key width_edge)", |b| {
         b.iter_custom(|n| {
             time_updates(&mut engine, n, false, &|d, flip| {

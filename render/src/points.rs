@@ -595,10 +595,6 @@ impl ShadingPoints {
         if n == 0 || !light.enabled {
             return;
         }
-        // Each point's occluder knows its surface (shadow rays start off
-        // it along its normal).
-        let occluders: Vec<SceneOccluder<'_>> =
-            self.ng.iter().map(|&ng| occluder.with_normal(ng)).collect();
         let materials = geometry.materials();
         for run in &self.runs {
             if !lit(run.object) {
@@ -615,8 +611,11 @@ impl ShadingPoints {
                     y: lane(&self.y, start),
                     z: lane(&self.z, start),
                 };
-                let occ: [&SceneOccluder<'_>; LANES] =
-                    std::array::from_fn(|i| &occluders[lanes.start + i]);
+                // Each point's occluder knows its surface (shadow rays
+                // start off it along its normal).
+                let occluders: [SceneOccluder<'_>; LANES] =
+                    std::array::from_fn(|i| occluder.with_normal(self.ng[lanes.start + i]));
+                let occ: [&SceneOccluder<'_>; LANES] = std::array::from_fn(|i| &occluders[i]);
                 let il = light.illuminate_lanes_each(&p, &occ);
                 let lit = il.lit & ((1u32 << count) - 1);
                 if lit == 0 {

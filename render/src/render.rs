@@ -795,6 +795,8 @@ impl<'a> Context<'a> {
 
     /// [`Context::render_tile`]'s lights pass again, over kept strips, for
     /// `lights` only: their sums over the tile, in the order of `lights`.
+    // Out of line: profiles collect from it (`--toggle-collect`).
+    #[inline(never)]
     fn relight_tile(
         &self,
         window: Window,

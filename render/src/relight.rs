@@ -80,6 +80,9 @@ pub struct Relighter {
     doc: Document,
     scene: Scene,
     view: View,
+    /// Per light: whether no point of the view lies closer to it than its
+    /// falloff distance (see [`clamp_free_of`]).
+    clamp_free: Vec<bool>,
     frame: Frame,
     options: RelightOptions,
     pool: Option<rayon::ThreadPool>,
@@ -121,10 +124,12 @@ impl Relighter {
         let pool = thread_pool(options.threads)?;
         let scene = Scene::from_document(&doc)?;
         let (frame, view) = render_view(&scene, &Self::render_options(&options), true)?;
+        let view = view.expect("kept");
         Ok(Self {
             doc,
+            clamp_free: clamp_free_all(&scene, &view),
             scene,
-            view: view.expect("kept"),
+            view,
             frame,
             options,
             pool,
@@ -220,6 +225,7 @@ impl Relighter {
                         }
                         self.frame = frame;
                         self.view = view.expect("kept");
+                        self.clamp_free = clamp_free_all(&self.scene, &self.view);
                         self.doc = doc;
                         Ok(Update {
                             change: Change::Rerender,
@@ -244,7 +250,17 @@ impl Relighter {
     fn relight(&mut self, doc: &Document) -> Result<Change, RenderError> {
         let old_names: Vec<String> = self.scene.lights().iter().map(|l| l.name.clone()).collect();
         let old_gains = self.scene.gains().to_vec();
-        let changes = self.scene.set_lights(doc, Some(&self.doc))?;
+        let clamp_free = std::mem::take(&mut self.clamp_free);
+        let changes = self.scene.set_lights_with(doc, Some(&self.doc), &|j| {
+            clamp_free.get(j).copied().unwrap_or(false)
+        });
+        let changes = match changes {
+            Ok(c) => c,
+            Err(e) => {
+                self.clamp_free = clamp_free;
+                return Err(e);
+            }
+        };
         let mut old_sums: Vec<Option<LightSums>> = std::mem::take(&mut self.view.sums)
             .into_iter()
             .map(Some)
@@ -293,6 +309,14 @@ impl Relighter {
         if !relit.is_empty() {
             relight_view(&self.scene, &mut self.view, &relit, pool)?;
         }
+        // Which lights never meet appendix B's clamp in this view: the kept
+        // answers of the lights not lit again, fresh ones for the others.
+        self.clamp_free = (0..self.scene.lights().len())
+            .map(|i| match changes.same_as[i] {
+                Some(j) if !relit.contains(&i) => clamp_free.get(j).copied().unwrap_or(false),
+                _ => clamp_free_of(&self.scene, &self.view, i),
+            })
+            .collect();
         let names: Vec<String> = self.scene.lights().iter().map(|l| l.name.clone()).collect();
         let same_set = names == old_names;
         if dirty.is_empty() && same_set {
@@ -355,4 +379,47 @@ fn upscale(frame: &Frame, width: u32, height: u32, factor: u32) -> Frame {
         fog: map(n, &frame.fog, at),
         stats: frame.stats,
     }
+}
+
+/// [`clamp_free_of`] for every light of the scene.
+fn clamp_free_all(scene: &Scene, view: &View) -> Vec<bool> {
+    (0..scene.lights().len())
+        .map(|i| clamp_free_of(scene, view, i))
+        .collect()
+}
+
+/// Whether light `i` of `scene` never meets appendix B's clamp in `view`:
+/// it has no falloff or no `max_intensity` of its own (then its unit
+/// emission does not depend on its intensity anyway), or it does not
+/// scatter in fog and every surface of the view lies farther from it than
+/// its falloff distance (with a margin of 1e-4 of it for rounding), so
+/// that `I(d) = K (L/d)^α` everywhere (its `intensity_at` target too) and
+/// a change of intensity only scales the layer.
+fn clamp_free_of(scene: &Scene, view: &View, i: usize) -> bool {
+    let desc = &scene.light_descs()[i];
+    let p = &desc.params;
+    if !(p.falloff > 0.0 && p.intensity > 0.0) || p.max_intensity.is_none() {
+        return true;
+    }
+    if scene.fog().is_some_and(|f| f.scale_of(i).is_some()) {
+        return false;
+    }
+    let light = &scene.unit_lights()[i];
+    let frame = light.frame();
+    let parallel = light.is_parallel();
+    let near = p.falloff_distance * (1.0 + 1e-4);
+    let far_enough = |q: glam::Vec3| {
+        let l = frame.to_local(q);
+        let d = if parallel { l.z.max(0.0) } else { l.length() };
+        d > near
+    };
+    // `intensity_at` divides by the light's attenuation at its target,
+    // falloff included.
+    if p.intensity_at.is_some_and(|t| !far_enough(t)) {
+        return false;
+    }
+    view.strips
+        .iter()
+        .flatten()
+        .all(|strip| strip.all_points(&far_enough))
 }

@@ -415,6 +415,16 @@ pub(crate) struct Strip {
     surfaces: Vec<SampleSurface>,
 }
 
+impl Strip {
+    /// Whether `f` holds at every surface the strip's lights are
+    /// evaluated at (every shading point; with pixel shading, every
+    /// sample's surface too, where a split point is lit).
+    pub(crate) fn all_points(&self, f: &impl Fn(Vec3) -> bool) -> bool {
+        (0..self.points.len()).all(|i| f(self.points.position(i)))
+            && self.surfaces.iter().filter(|s| s.is_hit()).all(|s| f(s.p))
+    }
+}
+
 /// Renders `scene` into a frame, and with `keep` also returns what
 /// relighting needs.
 pub(crate) fn render_view(

@@ -185,6 +185,20 @@ impl Scene {
         doc: &Document,
         old: Option<&Document>,
     ) -> Result<LightChanges, RenderError> {
+        self.set_lights_with(doc, old, &|_| false)
+    }
+
+    /// [`Scene::set_lights`], where `clamp_unused(j)` says that old light
+    /// `j` was never evaluated closer than its falloff distance (so that
+    /// appendix B's clamp, the one part of a light whose shape depends on
+    /// its intensity, never applied): its `max_intensity` at unit emission
+    /// then does not count in the comparison.
+    pub(crate) fn set_lights_with(
+        &mut self,
+        doc: &Document,
+        old: Option<&Document>,
+        clamp_unused: &dyn Fn(usize) -> bool,
+    ) -> Result<LightChanges, RenderError> {
         let file = self.file.clone();
         let mut light_descs: Vec<LightDesc> =
             doc.lights.iter().filter(|l| l.enabled).cloned().collect();
@@ -270,7 +284,8 @@ impl Scene {
                     .enumerate()
                     .map(|(i, d)| {
                         let j = self.descs.iter().position(|o| o.name == d.name)?;
-                        self.repeats(old, j, &new, i, d).then_some(j)
+                        self.repeats(old, j, &new, i, d, clamp_unused(j))
+                            .then_some(j)
                     })
                     .collect()
             }
@@ -287,13 +302,29 @@ impl Scene {
     }
 
     /// Whether new light `i` (`desc`, of `new`) evaluates exactly as old
-    /// light `j` (of `old`): the same description at unit emission, the same
+    /// light `j` (of `old`): the same description at unit emission (but for
+    /// `max_intensity` when `clamp_unused`), the same
     /// blockers, textures and shadows (no map of them made anew), the same
     /// objects and the same fog scale.
-    fn repeats(&self, old: &Document, j: usize, new: &New<'_>, i: usize, desc: &LightDesc) -> bool {
+    fn repeats(
+        &self,
+        old: &Document,
+        j: usize,
+        new: &New<'_>,
+        i: usize,
+        desc: &LightDesc,
+        clamp_unused: bool,
+    ) -> bool {
         let doc = new.doc;
         let before = &self.descs[j];
-        if unit_light(before).0 != unit_light(desc).0 {
+        let unit = |d: &LightDesc| {
+            let mut u = unit_light(d).0;
+            if clamp_unused {
+                u.params.max_intensity = None;
+            }
+            u
+        };
+        if unit(before) != unit(desc) {
             return false;
         }
         let blockers_same = desc.blockers.iter().all(|n| {

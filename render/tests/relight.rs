@@ -289,3 +289,27 @@ fn ultraviolet_and_fog_only_lights() {
         },
     );
 }
+
+#[test]
+fn a_clamp_that_never_applies_does_not_stop_a_recombine() {
+    // Appendix B's clamp (max_intensity) acts only nearer than the falloff
+    // distance: with every surface farther (the peers' lights), an
+    // intensity change only scales the layer; with surfaces nearer, the
+    // light is lit again. Either way the frame is a full render's.
+    let mut doc = load("fig02.rig");
+    {
+        let key = light(&mut doc, "key");
+        key.params.max_intensity = Some(1000.0);
+        key.params.falloff_distance = 1.0;
+        key.fog = false;
+    }
+    let mut e = Relighter::new(doc.clone(), RelightOptions::default()).unwrap();
+    check(&mut e, "far clamp", is_recombine, |d| {
+        light(d, "key").params.intensity *= 0.5
+    });
+    light(&mut doc, "key").params.falloff_distance = 20.0;
+    let mut e = Relighter::new(doc, RelightOptions::default()).unwrap();
+    check(&mut e, "near clamp", relit_key, |d| {
+        light(d, "key").params.intensity *= 0.5
+    });
+}

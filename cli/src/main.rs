@@ -1,7 +1,8 @@
-//! The `lightrig` command: render and probe `.rig` scenes.
+//! The `lightrig` command: render, probe, check and light `.rig` scenes.
 
 mod check;
 mod diagnostic;
+mod live_cmd;
 mod probe;
 mod render_cmd;
 
@@ -26,6 +27,9 @@ enum Command {
     /// Read a scene as `render` would (includes, meshes, textures, shadow
     /// maps, every light) and report it, without rendering.
     Check(check::CheckArgs),
+    /// Light a scene interactively: serve a page that relights it as its
+    /// keys are edited, and saves the edits back to the .rig.
+    Live(live_cmd::LiveArgs),
 }
 
 fn main() -> ExitCode {
@@ -34,6 +38,7 @@ fn main() -> ExitCode {
         Command::Render(args) => render_cmd::run(args),
         Command::Probe(args) => probe::run(args),
         Command::Check(args) => check::run(args),
+        Command::Live(args) => live_cmd::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,9 +4,9 @@
 
 use crate::diagnostic::{rig_report, scene_context};
 use glam::Vec3;
-use lightrig::Light;
+use live::meter;
 use miette::{miette, IntoDiagnostic, Result, WrapErr};
-use rig::{select, Document};
+use rig::Document;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
@@ -124,7 +124,12 @@ pub fn run(args: ProbeArgs) -> Result<()> {
         .as_ref()
         .map(|name| (name.clone(), object_ignores(&doc, name)));
     for p in &points {
-        let v = report(*p, &lights, &occ, object.as_ref());
+        let v = meter::report(
+            *p,
+            &lights,
+            &occ,
+            object.as_ref().map(|(n, i)| (n.as_str(), i.as_slice())),
+        );
         if args.json {
             println!("{v}");
         } else {
@@ -150,13 +155,8 @@ fn compile<'a>(
     doc: &'a Document,
     scene: &'a render::Scene,
     only: Option<&str>,
-) -> Result<Vec<(Option<&'a lightrig::LightDesc>, &'a Light)>> {
-    let out: Vec<_> = scene
-        .lights()
-        .iter()
-        .filter(|l| only.is_none_or(|n| n == l.name))
-        .map(|l| (doc.lights.iter().find(|d| d.name == l.name), l))
-        .collect();
+) -> Result<Vec<(Option<&'a lightrig::LightDesc>, &'a lightrig::Light)>> {
+    let out = meter::lights(doc, scene, only);
     if let Some(name) = only {
         if out.is_empty() {
             let names: Vec<&str> = scene.lights().iter().map(|l| l.name.as_str()).collect();
@@ -168,56 +168,6 @@ fn compile<'a>(
         }
     }
     Ok(out)
-}
-
-fn arr(v: Vec3) -> Value {
-    json!([v.x, v.y, v.z])
-}
-
-/// The probe's answer for one point, as JSON (the documented schema).
-fn report(
-    p: Vec3,
-    lights: &[(Option<&lightrig::LightDesc>, &Light)],
-    occ: &render::shadow::SceneOccluder<'_>,
-    object: Option<&(String, Vec<String>)>,
-) -> Value {
-    let lights: Vec<Value> = lights
-        .iter()
-        .map(|(desc, light)| {
-            let probe = light.probe_with(p, occ);
-            let f = probe.factors;
-            let mut v = json!({
-                "name": light.name,
-                "enabled": light.enabled,
-                "color": arr(probe.color),
-                "ultraviolet": probe.ultraviolet,
-                "direction": arr(probe.to_light),
-                "distance": if probe.distance.is_finite() { json!(probe.distance) } else { Value::Null },
-                "light_space": arr(probe.light_space),
-                "factors": {
-                    "cuton": f.cuton,
-                    "cutoff": f.cutoff,
-                    "shape": f.shape,
-                    "blockers": arr(f.blockers),
-                    "cookies": f.cookies,
-                    "slides": arr(f.slides),
-                    "noise": arr(f.noise),
-                    "shadow": arr(f.shadow),
-                    "falloff": f.falloff,
-                    "beam": f.beam,
-                },
-            });
-            if let Some((name, ignores)) = object {
-                let selected = match desc {
-                    Some(d) => select::is_lit_by_names(&d.name, &d.include, &d.exclude, name, ignores),
-                    None => !select::any_matches(ignores, &light.name),
-                };
-                v["selected"] = json!(selected && light.enabled);
-            }
-            v
-        })
-        .collect();
-    json!({ "point": arr(p), "lights": lights })
 }
 
 fn fmt3(v: &Value) -> String {

@@ -337,10 +337,18 @@ function lightPanel(light) {
   const summary = el("summary", {}, on, el("span", { class: "name" }, name), solo, alone, outl);
   const d = el("details", { class: "table light" + (enabled ? "" : " disabled"), dataset: { light: name } }, summary);
   const path = "light/" + name;
-  d.open = path in openState ? openState[path] : true;
+  // The shot's own lights (set in the file served) start open; those that
+  // only come from included files start closed.
+  const own = Object.values(light.values || {}).some((v) => live.state.file.endsWith("/" + v.file) || live.state.file === v.file);
+  d.open = path in openState ? openState[path] : own;
   d.addEventListener("toggle", () => { openState[path] = d.open; });
   for (const [group, label, open] of GROUPS) {
-    const rows = keys.filter((k) => k.group === group && k.name !== "name" && k.name !== "enabled").map((k) => control("light", name, k));
+    const shapeless = (current("light", name, "shape") || {}).value === "none";
+    const rows = keys
+      .filter((k) => k.group === group && k.name !== "name" && k.name !== "enabled")
+      // A light without a shape has no shape keys but `shape` itself.
+      .filter((k) => !(shapeless && group === "Shape" && k.name !== "shape"))
+      .map((k) => control("light", name, k));
     if (REFS[group]) {
       const [refKey, table] = REFS[group];
       for (const ref of namesOf(current("light", name, refKey))) {
@@ -375,7 +383,11 @@ function renderPanels() {
   const p = $("panels");
   const scroll = p.scrollTop;
   p.replaceChildren(el("h3", {}, "Lights"));
-  for (const l of live.state.lights) p.append(lightPanel(l));
+  const tables = live.state.tables.light || [];
+  for (const l of live.state.lights) {
+    const t = tables.find((x) => x.name === l.name) || {};
+    p.append(lightPanel({ ...l, values: t.values }));
+  }
   // Blockers, shadows and textures no light uses.
   for (const [group, [refKey, table]] of Object.entries(REFS)) {
     const unused = (live.state.tables[table] || []).filter((t) => usersOf(table, refKey, t.name).length === 0);
@@ -404,7 +416,7 @@ function drawFrame(buf) {
   const n = dv.getUint32(4, true);
   const meta = JSON.parse(new TextDecoder().decode(new Uint8Array(buf, 8, n)));
   const w = meta.width, h = meta.height;
-  if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
+  if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; fitCanvas(); }
   ctx.putImageData(new ImageData(new Uint8ClampedArray(buf, 8 + n, w * h * 4), w, h), 0, 0);
   live.frames++;
   live.lastMeta = meta;
@@ -417,6 +429,18 @@ function drawFrame(buf) {
   }
   $("view-label").textContent = view.layer ? `layer: ${view.layer}` : view.solo.length ? `solo: ${view.solo.join(", ")}` : "beauty";
   placeMarker();
+}
+
+// The image as large as the room beside the panels allows, its aspect
+// kept (pixels stay square).
+function fitCanvas() {
+  const left = $("left");
+  const room = left.clientWidth - 20;
+  const tall = Math.max(160, window.innerHeight * 0.62);
+  const scale = Math.min(room / canvas.width, tall / canvas.height);
+  if (!(scale > 0)) return;
+  canvas.style.width = Math.floor(canvas.width * scale) + "px";
+  canvas.style.height = Math.floor(canvas.height * scale) + "px";
 }
 
 function placeMarker() {
@@ -435,7 +459,7 @@ canvas.addEventListener("click", (e) => {
   placeMarker();
   send({ type: "probe", x, y });
 });
-window.addEventListener("resize", placeMarker);
+window.addEventListener("resize", () => { fitCanvas(); placeMarker(); });
 
 function swatch(rgb) {
   const c = rgb.map((v) => Math.round(255 * Math.pow(Math.min(Math.max(v, 0), 1), 1 / 2.2)));
@@ -444,7 +468,9 @@ function swatch(rgb) {
   return s;
 }
 function cell(v, dataset) {
-  const vals = Array.isArray(v) ? v : [v];
+  let vals = Array.isArray(v) ? v : [v];
+  // An [r, g, b] factor with equal channels reads as one number.
+  if (vals.length === 3 && vals[0] === vals[1] && vals[1] === vals[2]) vals = [vals[0]];
   const zero = vals.every((x) => x === 0);
   const text = vals.map((x) => (typeof x === "number" ? x.toFixed(4) : String(x))).join(" ");
   return el("td", { class: zero ? "zero" : "", dataset }, text);

@@ -55,8 +55,8 @@ async fn main() {
     until(&c, "the meter", "return window.live.meter && window.live.meter.point").await;
     // The light's outline.
     let sel = format!(r#"button[data-role="outline"][data-light="{light}"]"#);
-    c.find(Locator::Css(&sel)).await.expect("the light's Outline button").click().await.unwrap();
     let frames = c.execute("return window.live.frames", vec![]).await.unwrap();
+    c.find(Locator::Css(&sel)).await.expect("the light's Outline button").click().await.unwrap();
     until(&c, "the outline", &format!("return window.live.frames > {frames}")).await;
     tokio::time::sleep(std::time::Duration::from_millis(300)).await;
     std::fs::write(&out, c.screenshot().await.unwrap()).unwrap();

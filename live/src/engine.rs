@@ -156,7 +156,13 @@ impl Engine {
     ) -> Result<Self, crate::StartError> {
         let session = EditSession::open(root).map_err(crate::StartError::Document)?;
         let doc = sized(session.document(), size);
+        let start = Instant::now();
         let relighter = Relighter::new(doc, options).map_err(crate::StartError::Render)?;
+        let timing = Timing {
+            change: "rendered".into(),
+            time: start.elapsed(),
+            coarse: None,
+        };
         let watched = session.files().into_iter().map(|p| {
             let s = stamp(&p);
             (p, s)
@@ -169,7 +175,7 @@ impl Engine {
             size,
             clients: BTreeMap::new(),
             seq: 0,
-            timing: Timing::default(),
+            timing,
             group: None,
             failing: None,
             last_poll: Instant::now(),

@@ -75,7 +75,11 @@ pub fn run(args: LiveArgs) -> Result<()> {
         ),
         other => miette!("{}: {other}", args.scene.display()),
     })?;
-    println!("lightrig live: {} at {}", args.scene.display(), server.url());
+    println!(
+        "lightrig live: {} at {}",
+        args.scene.display(),
+        server.url()
+    );
     println!("press Ctrl-C to stop");
     server.wait();
     println!("stopped");

@@ -34,11 +34,19 @@ async fn main() {
     let driver = start_driver();
     let c = browser(&driver, (1500, 980)).await;
     c.goto(&server.url()).await.unwrap();
-    until(&c, "the image", "return window.live.frames > 0 && window.live.state").await;
+    until(
+        &c,
+        "the image",
+        "return window.live.frames > 0 && window.live.state",
+    )
+    .await;
     // The meter at a pixel.
     let image = c.find(Locator::Id("image")).await.unwrap();
     let shown = c
-        .execute("const c = document.getElementById('image'); return [c.clientWidth, c.clientHeight];", vec![])
+        .execute(
+            "const c = document.getElementById('image'); return [c.clientWidth, c.clientHeight];",
+            vec![],
+        )
         .await
         .unwrap();
     let (cw, ch) = (shown[0].as_f64().unwrap(), shown[1].as_f64().unwrap());
@@ -49,15 +57,37 @@ async fn main() {
             x: ((f64::from(x) + 0.5) * cw / f64::from(w) - cw / 2.0).round(),
             y: ((f64::from(y) + 0.5) * ch / f64::from(h) - ch / 2.0).round(),
         })
-        .then(PointerAction::Down { button: MOUSE_BUTTON_LEFT })
-        .then(PointerAction::Up { button: MOUSE_BUTTON_LEFT });
+        .then(PointerAction::Down {
+            button: MOUSE_BUTTON_LEFT,
+        })
+        .then(PointerAction::Up {
+            button: MOUSE_BUTTON_LEFT,
+        });
     c.perform_actions(click).await.unwrap();
-    until(&c, "the meter", "return window.live.meter && window.live.meter.point").await;
+    until(
+        &c,
+        "the meter",
+        "return window.live.meter && window.live.meter.point",
+    )
+    .await;
     // The light's outline.
     let sel = format!(r#"button[data-role="outline"][data-light="{light}"]"#);
-    let frames = c.execute("return window.live.frames", vec![]).await.unwrap();
-    c.find(Locator::Css(&sel)).await.expect("the light's Outline button").click().await.unwrap();
-    until(&c, "the outline", &format!("return window.live.frames > {frames}")).await;
+    let frames = c
+        .execute("return window.live.frames", vec![])
+        .await
+        .unwrap();
+    c.find(Locator::Css(&sel))
+        .await
+        .expect("the light's Outline button")
+        .click()
+        .await
+        .unwrap();
+    until(
+        &c,
+        "the outline",
+        &format!("return window.live.frames > {frames}"),
+    )
+    .await;
     tokio::time::sleep(std::time::Duration::from_millis(300)).await;
     std::fs::write(&out, c.screenshot().await.unwrap()).unwrap();
     println!("wrote {}", out.display());

@@ -110,7 +110,9 @@ fn describe(change: &Change) -> String {
     match change {
         Change::Nothing => "nothing".into(),
         Change::Recombine => "recombined".into(),
-        Change::Lights { lights, maps } if maps.is_empty() => format!("relit {}", lights.join(", ")),
+        Change::Lights { lights, maps } if maps.is_empty() => {
+            format!("relit {}", lights.join(", "))
+        }
         Change::Lights { lights, maps } => {
             format!("relit {} ({} shadow map(s))", lights.join(", "), maps.len())
         }
@@ -300,7 +302,10 @@ impl Engine {
                     fx.document = true;
                 } else {
                     let what = if undo { "undo" } else { "redo" };
-                    self.send(client, &json!({"type": "info", "message": format!("nothing to {what}")}));
+                    self.send(
+                        client,
+                        &json!({"type": "info", "message": format!("nothing to {what}")}),
+                    );
                 }
             }
             ClientMessage::Save => self.save(client),
@@ -380,7 +385,9 @@ impl Engine {
         match self.session.reload() {
             Ok(_) => {
                 fx.document = true;
-                self.broadcast(&json!({"type": "info", "message": "the file changed on disk: reloaded"}));
+                self.broadcast(
+                    &json!({"type": "info", "message": "the file changed on disk: reloaded"}),
+                );
             }
             Err(e) => {
                 // Keep the last good image; show where the file breaks.
@@ -414,7 +421,8 @@ impl Engine {
         let seq = &mut self.seq;
         let result = self.relighter.update(doc, |coarse| {
             *seq += 1;
-            let views: Vec<(&Client, Option<&[u8]>)> = clients.values().map(|c| (c, None)).collect();
+            let views: Vec<(&Client, Option<&[u8]>)> =
+                clients.values().map(|c| (c, None)).collect();
             let meta = json!({"seq": *seq, "coarse": true, "change": "rendering"});
             send_composed(coarse, background, &views, &meta);
         });
@@ -487,7 +495,12 @@ impl Engine {
             })
             .collect();
         let frame = self.relighter.frame();
-        send_composed(frame, self.relighter.document().render.background, &views, &meta);
+        send_composed(
+            frame,
+            self.relighter.document().render.background,
+            &views,
+            &meta,
+        );
     }
 
     fn send_meter(&self, client: u64) {
@@ -515,10 +528,22 @@ impl Engine {
     fn state(&self) -> Value {
         let doc = self.session.document();
         let names: [(&str, Vec<&str>); 4] = [
-            ("light", doc.lights.iter().map(|l| l.name.as_str()).collect()),
-            ("blocker", doc.blockers.iter().map(|b| b.name.as_str()).collect()),
-            ("shadow", doc.shadows.iter().map(|s| s.name.as_str()).collect()),
-            ("texture", doc.textures.iter().map(|t| t.name.as_str()).collect()),
+            (
+                "light",
+                doc.lights.iter().map(|l| l.name.as_str()).collect(),
+            ),
+            (
+                "blocker",
+                doc.blockers.iter().map(|b| b.name.as_str()).collect(),
+            ),
+            (
+                "shadow",
+                doc.shadows.iter().map(|s| s.name.as_str()).collect(),
+            ),
+            (
+                "texture",
+                doc.textures.iter().map(|t| t.name.as_str()).collect(),
+            ),
         ];
         let dir = self.root.parent().unwrap_or(Path::new(""));
         let mut tables = Map::new();
@@ -529,7 +554,8 @@ impl Engine {
                 .map(|name| {
                     let mut values = Map::new();
                     for k in keys {
-                        if let Some((file, text)) = self.session.value_of(kind, Some(name), k.name) {
+                        if let Some((file, text)) = self.session.value_of(kind, Some(name), k.name)
+                        {
                             let file = file.strip_prefix(dir).unwrap_or(&file);
                             values.insert(
                                 k.name.to_string(),
@@ -551,7 +577,13 @@ impl Engine {
             .iter()
             .map(|l| json!({"name": l.name, "enabled": l.enabled}))
             .collect();
-        let layers: Vec<&str> = self.relighter.frame().lights.iter().map(|l| l.name.as_str()).collect();
+        let layers: Vec<&str> = self
+            .relighter
+            .frame()
+            .lights
+            .iter()
+            .map(|l| l.name.as_str())
+            .collect();
         json!({
             "type": "state",
             "file": self.root.display().to_string(),
@@ -580,7 +612,7 @@ fn sized(doc: &Document, size: Option<(u32, u32)>) -> Document {
 #[must_use]
 pub(crate) fn frame_message(meta: &Value, rgba: &[u8]) -> Vec<u8> {
     let mut json = meta.to_string().into_bytes();
-    while json.len() % 4 != 0 {
+    while !json.len().is_multiple_of(4) {
         json.push(b' ');
     }
     let mut out = Vec::with_capacity(8 + json.len() + rgba.len());
@@ -593,12 +625,17 @@ pub(crate) fn frame_message(meta: &Value, rgba: &[u8]) -> Vec<u8> {
 
 /// Composes `frame` for each page as it views it (once per distinct view)
 /// and hands each its image.
-fn send_composed(frame: &Frame, background: glam::Vec3, pages: &[(&Client, Option<&[u8]>)], meta: &Value) {
+fn send_composed(
+    frame: &Frame,
+    background: glam::Vec3,
+    pages: &[(&Client, Option<&[u8]>)],
+    meta: &Value,
+) {
     let mut done: Vec<(&View, Option<&[u8]>, Bytes)> = Vec::new();
     for (client, outline) in pages {
-        let found = done
-            .iter()
-            .find(|(v, o, _)| *v == &client.view && o.map(<[u8]>::as_ptr) == outline.map(<[u8]>::as_ptr));
+        let found = done.iter().find(|(v, o, _)| {
+            *v == &client.view && o.map(<[u8]>::as_ptr) == outline.map(<[u8]>::as_ptr)
+        });
         let bytes = match found {
             Some((_, _, b)) => b.clone(),
             None => {
@@ -624,11 +661,19 @@ fn coalesce(batch: Vec<Command>) -> Vec<Command> {
         let (
             Command::Message {
                 client: ca,
-                message: ClientMessage::Edit { edits: ea, group: ga },
+                message:
+                    ClientMessage::Edit {
+                        edits: ea,
+                        group: ga,
+                    },
             },
             Command::Message {
                 client: cb,
-                message: ClientMessage::Edit { edits: eb, group: gb },
+                message:
+                    ClientMessage::Edit {
+                        edits: eb,
+                        group: gb,
+                    },
             },
         ) = (a, b)
         else {
@@ -701,10 +746,17 @@ mod tests {
             edit(1, "roundness", "0.8", Some("h")),
         ];
         let out = coalesce(batch);
-        let expect: Vec<(u64, String)> = [(1, "0.2"), (2, "0.3"), (1, "0.4"), (1, "0.5"), (1, "0.7"), (1, "0.8")]
-            .iter()
-            .map(|(c, v)| (*c, (*v).to_string()))
-            .collect();
+        let expect: Vec<(u64, String)> = [
+            (1, "0.2"),
+            (2, "0.3"),
+            (1, "0.4"),
+            (1, "0.5"),
+            (1, "0.7"),
+            (1, "0.8"),
+        ]
+        .iter()
+        .map(|(c, v)| (*c, (*v).to_string()))
+        .collect();
         assert_eq!(values(&out), expect);
     }
 

@@ -223,7 +223,8 @@ pub fn start(options: &Options) -> Result<Server, StartError> {
             ..render::RelightOptions::default()
         },
     )?;
-    let listener = std::net::TcpListener::bind((options.bind, options.port)).map_err(StartError::Io)?;
+    let listener =
+        std::net::TcpListener::bind((options.bind, options.port)).map_err(StartError::Io)?;
     listener.set_nonblocking(true).map_err(StartError::Io)?;
     let addr = listener.local_addr().map_err(StartError::Io)?;
     let runtime = tokio::runtime::Builder::new_multi_thread()

@@ -101,7 +101,12 @@ pub fn outline(factors: &[Option<f32>], width: usize, height: usize) -> Vec<u8> 
 /// [`volume`], [`factors`], [`outline`]. `None` when the document has no
 /// such light or it does not compile alone.
 #[must_use]
-pub fn light_outline(doc: &rig::Document, scene: &Scene, frame: &Frame, name: &str) -> Option<Vec<u8>> {
+pub fn light_outline(
+    doc: &rig::Document,
+    scene: &Scene,
+    frame: &Frame,
+    name: &str,
+) -> Option<Vec<u8>> {
     let desc = doc.lights.iter().find(|l| l.name == name)?;
     let light = volume(desc).ok()?;
     let f = factors(scene, frame, &light);
@@ -119,7 +124,16 @@ mod tests {
     #[test]
     fn outline_marks_both_crossings() {
         // A row: no surface, 0, 0, 0.5, 1, 1, 0.5, 0.
-        let f = [None, Some(0.0), Some(0.0), Some(0.5), Some(1.0), Some(1.0), Some(0.5), Some(0.0)];
+        let f = [
+            None,
+            Some(0.0),
+            Some(0.0),
+            Some(0.5),
+            Some(1.0),
+            Some(1.0),
+            Some(0.5),
+            Some(0.0),
+        ];
         let o = outline(&f, f.len(), 1);
         assert_eq!(o, [NONE, NONE, NONE, OUTER, INNER, INNER, OUTER, NONE]);
         // Next to a pixel with no surface, nothing is marked.

@@ -172,7 +172,8 @@ fn check_len(s: &str, what: &str) -> Result<(), Invalid> {
 fn is_key(s: &str) -> bool {
     !s.is_empty()
         && s.len() <= 64
-        && s.bytes().all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_')
+        && s.bytes()
+            .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_')
 }
 
 fn edit(e: EditField) -> Result<Edit, Invalid> {
@@ -195,16 +196,23 @@ fn edit(e: EditField) -> Result<Edit, Invalid> {
     }
     if e.key == "name" {
         return Err(with_key(
-            "a table's `name` cannot be edited here (lights, shadows and textures refer to it)".into(),
+            "a table's `name` cannot be edited here (lights, shadows and textures refer to it)"
+                .into(),
         ));
     }
     let single = SINGLE.contains(&e.table.as_str());
     match (&e.name, single) {
         (Some(_), true) => {
-            return Err(with_key(format!("[{}] is a single table: give no `name`", e.table)))
+            return Err(with_key(format!(
+                "[{}] is a single table: give no `name`",
+                e.table
+            )))
         }
         (None, false) => {
-            return Err(with_key(format!("an edit of [[{}]] needs the table's `name`", e.table)))
+            return Err(with_key(format!(
+                "an edit of [[{}]] needs the table's `name`",
+                e.table
+            )))
         }
         (Some(n), false) => check_len(n, "the name")?,
         (None, true) => {}
@@ -213,8 +221,16 @@ fn edit(e: EditField) -> Result<Edit, Invalid> {
         check_len(v, "the value").map_err(|i| with_key(i.message))?;
         if let Err(err) = v.parse::<toml_edit::Value>() {
             let why = err.to_string();
-            let why = why.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("").trim();
-            return Err(with_key(format!("`{}` is not a TOML value: {why}", shorten(v))));
+            let why = why
+                .lines()
+                .rev()
+                .find(|l| !l.trim().is_empty())
+                .unwrap_or("")
+                .trim();
+            return Err(with_key(format!(
+                "`{}` is not a TOML value: {why}",
+                shorten(v)
+            )));
         }
     }
     Ok(Edit {
@@ -246,7 +262,8 @@ pub fn parse(text: &str) -> Result<ClientMessage, Invalid> {
             text.len()
         )));
     }
-    let v: Value = serde_json::from_str(text).map_err(|e| Invalid::new(format!("not JSON: {e}")))?;
+    let v: Value =
+        serde_json::from_str(text).map_err(|e| Invalid::new(format!("not JSON: {e}")))?;
     let Some(kind) = v.get("type").and_then(Value::as_str).map(str::to_string) else {
         return Err(Invalid::new(
             "a message is a JSON object with a string `type` (edit, undo, redo, save, probe, outline, view)",
@@ -286,7 +303,9 @@ pub fn parse(text: &str) -> Result<ClientMessage, Invalid> {
             match (m.x, m.y) {
                 (Some(x), Some(y)) => Ok(ClientMessage::Probe(Some((x, y)))),
                 (None, None) => Ok(ClientMessage::Probe(None)),
-                _ => Err(Invalid::new("a `probe` message gives both `x` and `y`, or neither")),
+                _ => Err(Invalid::new(
+                    "a `probe` message gives both `x` and `y`, or neither",
+                )),
             }
         }
         "outline" => {
@@ -304,7 +323,9 @@ pub fn parse(text: &str) -> Result<ClientMessage, Invalid> {
                 exposure: m.exposure,
             };
             if view.solo.len() > MAX_SOLO {
-                return Err(Invalid::new(format!("more than {MAX_SOLO} lights in `solo`")));
+                return Err(Invalid::new(format!(
+                    "more than {MAX_SOLO} lights in `solo`"
+                )));
             }
             if !view.exposure.is_finite() || view.exposure.abs() > 16.0 {
                 return Err(Invalid::new("`exposure` is in stops, within [-16, 16]"));
@@ -376,9 +397,18 @@ mod tests {
         assert_eq!(parse(r#"{"type":"undo"}"#).unwrap(), ClientMessage::Undo);
         assert_eq!(parse(r#"{"type":"redo"}"#).unwrap(), ClientMessage::Redo);
         assert_eq!(parse(r#"{"type":"save"}"#).unwrap(), ClientMessage::Save);
-        assert_eq!(parse(r#"{"type":"probe","x":3,"y":4}"#).unwrap(), ClientMessage::Probe(Some((3, 4))));
-        assert_eq!(parse(r#"{"type":"probe"}"#).unwrap(), ClientMessage::Probe(None));
-        assert_eq!(parse(r#"{"type":"outline","light":null}"#).unwrap(), ClientMessage::Outline(None));
+        assert_eq!(
+            parse(r#"{"type":"probe","x":3,"y":4}"#).unwrap(),
+            ClientMessage::Probe(Some((3, 4)))
+        );
+        assert_eq!(
+            parse(r#"{"type":"probe"}"#).unwrap(),
+            ClientMessage::Probe(None)
+        );
+        assert_eq!(
+            parse(r#"{"type":"outline","light":null}"#).unwrap(),
+            ClientMessage::Outline(None)
+        );
         assert_eq!(
             parse(r#"{"type":"view","layer":"key","solo":["a"],"exposure":1.5}"#).unwrap(),
             ClientMessage::View(View {
@@ -387,7 +417,8 @@ mod tests {
                 exposure: 1.5
             })
         );
-        let m = parse(r#"{"type":"edit","edits":[{"table":"camera","key":"fov","value":null}]}"#).unwrap();
+        let m = parse(r#"{"type":"edit","edits":[{"table":"camera","key":"fov","value":null}]}"#)
+            .unwrap();
         assert!(matches!(m, ClientMessage::Edit { ref edits, .. } if edits[0].value.is_none()));
     }
 
@@ -401,12 +432,30 @@ mod tests {
         assert!(err(r#"{"type":"undo","x":1}"#).contains("unknown field"));
         assert!(err(r#"{"type":"edit","edits":[]}"#).contains("at least one"));
         assert!(err(r#"{"type":"edit"}"#).contains("missing field `edits`"));
-        assert!(err(r#"{"type":"edit","edits":[{"table":"light","name":"k","key":"w","value":3}]}"#).contains("invalid type"));
-        assert!(err(r#"{"type":"edit","edits":[{"table":"render","name":"k","key":"w","value":"3"}]}"#).contains("not a table"));
-        assert!(err(r#"{"type":"edit","edits":[{"table":"light","name":"k","key":"../x","value":"3"}]}"#).contains("not a key"));
-        assert!(err(r#"{"type":"edit","edits":[{"table":"light","name":"k","key":"name","value":"\"x\""}]}"#).contains("cannot be edited"));
-        assert!(err(r#"{"type":"edit","edits":[{"table":"light","key":"width","value":"3"}]}"#).contains("needs the table's `name`"));
-        assert!(err(r#"{"type":"edit","edits":[{"table":"camera","name":"c","key":"fov","value":"3"}]}"#).contains("single table"));
+        assert!(err(
+            r#"{"type":"edit","edits":[{"table":"light","name":"k","key":"w","value":3}]}"#
+        )
+        .contains("invalid type"));
+        assert!(err(
+            r#"{"type":"edit","edits":[{"table":"render","name":"k","key":"w","value":"3"}]}"#
+        )
+        .contains("not a table"));
+        assert!(err(
+            r#"{"type":"edit","edits":[{"table":"light","name":"k","key":"../x","value":"3"}]}"#
+        )
+        .contains("not a key"));
+        assert!(err(
+            r#"{"type":"edit","edits":[{"table":"light","name":"k","key":"name","value":"\"x\""}]}"#
+        )
+        .contains("cannot be edited"));
+        assert!(
+            err(r#"{"type":"edit","edits":[{"table":"light","key":"width","value":"3"}]}"#)
+                .contains("needs the table's `name`")
+        );
+        assert!(err(
+            r#"{"type":"edit","edits":[{"table":"camera","name":"c","key":"fov","value":"3"}]}"#
+        )
+        .contains("single table"));
         // A value that would smuggle a table in is not a value.
         let e = parse(r#"{"type":"edit","edits":[{"table":"light","name":"k","key":"width","value":"1\n[[light]]\nname = \"x\""}]}"#).unwrap_err();
         assert!(e.message.contains("is not a TOML value"), "{}", e.message);
@@ -419,7 +468,10 @@ mod tests {
             vec![r#"{"table":"light","name":"k","key":"w","value":"1"}"#; MAX_EDITS + 1].join(",")
         );
         assert!(err(&many).contains("more than 256"));
-        let long = format!(r#"{{"type":"undo","pad":"{}"}}"#, "x".repeat(MAX_MESSAGE_BYTES));
+        let long = format!(
+            r#"{{"type":"undo","pad":"{}"}}"#,
+            "x".repeat(MAX_MESSAGE_BYTES)
+        );
         assert!(err(&long).contains("bytes long"));
         let deep = "[".repeat(100_000);
         assert!(err(&deep).starts_with("not JSON"));
@@ -431,7 +483,10 @@ mod tests {
         assert_eq!(toml_to_json("[1, 0.5, 0]"), Some(json!([1, 0.5, 0])));
         assert_eq!(toml_to_json("\"key\""), Some(json!("key")));
         assert_eq!(toml_to_json("true"), Some(json!(true)));
-        assert_eq!(toml_to_json("{ keys = [[1, 0]] }"), Some(json!({"keys": [[1, 0]]})));
+        assert_eq!(
+            toml_to_json("{ keys = [[1, 0]] }"),
+            Some(json!({"keys": [[1, 0]]}))
+        );
         assert_eq!(toml_to_json("nan"), Some(json!("NaN")));
         assert_eq!(toml_to_json("1 2"), None);
     }

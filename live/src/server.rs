@@ -17,9 +17,21 @@ use tokio::sync::watch;
 
 /// The page's files, built into the binary: (path, content type, body).
 pub(crate) const ASSETS: [(&str, &str, &str); 3] = [
-    ("/", "text/html; charset=utf-8", include_str!("../assets/index.html")),
-    ("/app.js", "text/javascript; charset=utf-8", include_str!("../assets/app.js")),
-    ("/style.css", "text/css; charset=utf-8", include_str!("../assets/style.css")),
+    (
+        "/",
+        "text/html; charset=utf-8",
+        include_str!("../assets/index.html"),
+    ),
+    (
+        "/app.js",
+        "text/javascript; charset=utf-8",
+        include_str!("../assets/app.js"),
+    ),
+    (
+        "/style.css",
+        "text/css; charset=utf-8",
+        include_str!("../assets/style.css"),
+    ),
 ];
 
 /// Messages queued for one page before newer ones are dropped.
@@ -53,7 +65,10 @@ pub(crate) fn router(app: App) -> Router {
                     [
                         (header::CONTENT_TYPE, HeaderValue::from_static(kind)),
                         (header::CACHE_CONTROL, HeaderValue::from_static("no-cache")),
-                        (header::X_CONTENT_TYPE_OPTIONS, HeaderValue::from_static("nosniff")),
+                        (
+                            header::X_CONTENT_TYPE_OPTIONS,
+                            HeaderValue::from_static("nosniff"),
+                        ),
                     ],
                     body,
                 )
@@ -68,7 +83,10 @@ pub(crate) fn router(app: App) -> Router {
 
 async fn keys(State(app): State<App>) -> Response {
     (
-        [(header::CONTENT_TYPE, HeaderValue::from_static("application/json"))],
+        [(
+            header::CONTENT_TYPE,
+            HeaderValue::from_static("application/json"),
+        )],
         app.keys.as_str().to_owned(),
     )
         .into_response()
@@ -81,7 +99,10 @@ fn same_origin(headers: &HeaderMap) -> bool {
     let Some(origin) = headers.get(header::ORIGIN) else {
         return true;
     };
-    let (Ok(origin), Some(Ok(host))) = (origin.to_str(), headers.get(header::HOST).map(|h| h.to_str())) else {
+    let (Ok(origin), Some(Ok(host))) = (
+        origin.to_str(),
+        headers.get(header::HOST).map(|h| h.to_str()),
+    ) else {
         return false;
     };
     origin

@@ -68,7 +68,11 @@ pub fn srgb8(linear: f32) -> u8 {
 /// background (`background` times 1 − alpha); or one layer alone. A light
 /// `view` names that the frame has no layer for (a disabled light) adds
 /// nothing.
-fn pixel_rgb<'a>(frame: &'a Frame, background: Vec3, view: &'a View) -> impl Fn(usize) -> Vec3 + Sync + 'a {
+fn pixel_rgb<'a>(
+    frame: &'a Frame,
+    background: Vec3,
+    view: &'a View,
+) -> impl Fn(usize) -> Vec3 + Sync + 'a {
     let layer = view
         .layer
         .as_ref()

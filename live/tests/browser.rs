@@ -53,7 +53,10 @@ async fn wait_canvas(c: &Client, what: &str, want: &[u8]) {
         if canvas(c).await == want {
             return;
         }
-        assert!(start.elapsed() < TIMEOUT, "timed out waiting for the image {what}");
+        assert!(
+            start.elapsed() < TIMEOUT,
+            "timed out waiting for the image {what}"
+        );
         tokio::time::sleep(Duration::from_millis(100)).await;
     }
 }
@@ -61,12 +64,16 @@ async fn wait_canvas(c: &Client, what: &str, want: &[u8]) {
 async fn wait_width_edge(c: &Client, want: &str) {
     let start = Instant::now();
     while width_edge(c).await != want {
-        assert!(start.elapsed() < TIMEOUT, "timed out waiting for width_edge = {want}");
+        assert!(
+            start.elapsed() < TIMEOUT,
+            "timed out waiting for width_edge = {want}"
+        );
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
 }
 
-const SLIDER: &str = r#"input[type="range"][data-table="light"][data-name="key"][data-key="width_edge"]"#;
+const SLIDER: &str =
+    r#"input[type="range"][data-table="light"][data-name="key"][data-key="width_edge"]"#;
 const ORIGINAL: &str = "width_edge = 0.1413880";
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -81,17 +88,27 @@ async fn the_page_relights_meters_and_saves() {
     until(
         &c,
         "the first image and the panels",
-        &format!("return window.live.frames > 0 && document.querySelector('{}') !== null", SLIDER.replace('\'', "\\'")),
+        &format!(
+            "return window.live.frames > 0 && document.querySelector('{}') !== null",
+            SLIDER.replace('\'', "\\'")
+        ),
     )
     .await;
 
     // The page shows the scene as the library renders it.
     let before_doc = rig::load(&scene).unwrap();
     let before = canvas(&c).await;
-    assert_eq!(before, expected_rgba(&before_doc), "the page shows the scene's render");
+    assert_eq!(
+        before,
+        expected_rgba(&before_doc),
+        "the page shows the scene's render"
+    );
 
     // Move the key's width_edge slider (PageUp: a tenth of its range).
-    let slider = c.find(Locator::Css(SLIDER)).await.expect("the key's width_edge slider");
+    let slider = c
+        .find(Locator::Css(SLIDER))
+        .await
+        .expect("the key's width_edge slider");
     slider.send_keys("\u{E00E}").await.unwrap();
     let start = Instant::now();
     let value = loop {
@@ -99,12 +116,29 @@ async fn the_page_relights_meters_and_saves() {
         if v != "0.1413880" {
             break v;
         }
-        assert!(start.elapsed() < TIMEOUT, "the edit did not reach the document");
+        assert!(
+            start.elapsed() < TIMEOUT,
+            "the edit did not reach the document"
+        );
         tokio::time::sleep(Duration::from_millis(50)).await;
     };
-    let slider_value = c.find(Locator::Css(SLIDER)).await.unwrap().prop("value").await.unwrap().unwrap();
-    assert_eq!(value.parse::<f64>().unwrap(), slider_value.parse::<f64>().unwrap(), "the document has the slider's value");
-    assert!(value.parse::<f64>().unwrap() > 0.2, "PageUp moved the edge by a tenth of [0, 1]: {value}");
+    let slider_value = c
+        .find(Locator::Css(SLIDER))
+        .await
+        .unwrap()
+        .prop("value")
+        .await
+        .unwrap()
+        .unwrap();
+    assert_eq!(
+        value.parse::<f64>().unwrap(),
+        slider_value.parse::<f64>().unwrap(),
+        "the document has the slider's value"
+    );
+    assert!(
+        value.parse::<f64>().unwrap() > 0.2,
+        "PageUp moved the edge by a tenth of [0, 1]: {value}"
+    );
 
     // The image is the library's render of the edited file, and it changed
     // only where the key lights.
@@ -125,7 +159,10 @@ async fn the_page_relights_meters_and_saves() {
             );
         }
     }
-    assert!(changed > 20, "a wider soft edge changes the image ({changed} pixels changed)");
+    assert!(
+        changed > 20,
+        "a wider soft edge changes the image ({changed} pixels changed)"
+    );
 
     // Click the brightest pixel of the key's layer: the meter there.
     let (i, _) = key_after
@@ -138,7 +175,10 @@ async fn the_page_relights_meters_and_saves() {
     let image = c.find(Locator::Id("image")).await.unwrap();
     // The canvas is shown scaled: offsets from its centre in CSS pixels.
     let shown = c
-        .execute("const c = document.getElementById('image'); return [c.clientWidth, c.clientHeight];", vec![])
+        .execute(
+            "const c = document.getElementById('image'); return [c.clientWidth, c.clientHeight];",
+            vec![],
+        )
         .await
         .unwrap();
     let (cw, ch) = (shown[0].as_f64().unwrap(), shown[1].as_f64().unwrap());
@@ -149,32 +189,76 @@ async fn the_page_relights_meters_and_saves() {
             x: ((px as f64 + 0.5) * cw / w as f64 - cw / 2.0).round(),
             y: ((py as f64 + 0.5) * ch / h as f64 - ch / 2.0).round(),
         })
-        .then(PointerAction::Down { button: MOUSE_BUTTON_LEFT })
-        .then(PointerAction::Up { button: MOUSE_BUTTON_LEFT });
+        .then(PointerAction::Down {
+            button: MOUSE_BUTTON_LEFT,
+        })
+        .then(PointerAction::Up {
+            button: MOUSE_BUTTON_LEFT,
+        });
     c.perform_actions(click).await.unwrap();
-    let m = until(&c, "the meter", "return window.live.meter && window.live.meter.point && window.live.meter").await;
-    let (mx, my) = (m["pixel"][0].as_u64().unwrap() as usize, m["pixel"][1].as_u64().unwrap() as usize);
-    assert!(mx.abs_diff(px) <= 1 && my.abs_diff(py) <= 1, "clicked ({px}, {py}), metered ({mx}, {my})");
+    let m = until(
+        &c,
+        "the meter",
+        "return window.live.meter && window.live.meter.point && window.live.meter",
+    )
+    .await;
+    let (mx, my) = (
+        m["pixel"][0].as_u64().unwrap() as usize,
+        m["pixel"][1].as_u64().unwrap() as usize,
+    );
+    assert!(
+        mx.abs_diff(px) <= 1 && my.abs_diff(py) <= 1,
+        "clicked ({px}, {py}), metered ({mx}, {my})"
+    );
     // The light's own probe at that pixel's surface point.
     let j = my * w + mx;
     let camera = render::Camera::new(after_scene.camera(), SIZE.0, SIZE.1).unwrap();
     let ray = camera.ray(mx as f32 + 0.5, my as f32 + 0.5);
     let p = ray.origin + ray.direction * after_frame.depth[j];
-    let key = after_scene.lights().iter().find(|l| l.name == "key").unwrap();
-    let probe = key.probe_with(p, &after_scene.occluder().with_normal(after_frame.normal[j]));
-    let got = m["lights"].as_array().unwrap().iter().find(|l| l["name"] == "key").expect("the key in the meter");
+    let key = after_scene
+        .lights()
+        .iter()
+        .find(|l| l.name == "key")
+        .unwrap();
+    let probe = key.probe_with(
+        p,
+        &after_scene.occluder().with_normal(after_frame.normal[j]),
+    );
+    let got = m["lights"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|l| l["name"] == "key")
+        .expect("the key in the meter");
     let close = |v: &Value, x: f32| (v.as_f64().unwrap() - f64::from(x)).abs() < 1e-6;
-    assert!(close(&got["factors"]["shape"], probe.factors.shape), "{got}");
-    assert!(close(&got["factors"]["falloff"], probe.factors.falloff), "{got}");
-    assert!(close(&got["factors"]["cutoff"], probe.factors.cutoff), "{got}");
+    assert!(
+        close(&got["factors"]["shape"], probe.factors.shape),
+        "{got}"
+    );
+    assert!(
+        close(&got["factors"]["falloff"], probe.factors.falloff),
+        "{got}"
+    );
+    assert!(
+        close(&got["factors"]["cutoff"], probe.factors.cutoff),
+        "{got}"
+    );
     for k in 0..3 {
         assert!(close(&got["color"][k], probe.color[k]), "{got}");
-        assert!(close(&got["layer"][k], layer(&after_frame, "key")[j][k]), "{got}");
+        assert!(
+            close(&got["layer"][k], layer(&after_frame, "key")[j][k]),
+            "{got}"
+        );
     }
-    assert!(probe.factors.shape > 0.0, "the key lights the clicked pixel");
+    assert!(
+        probe.factors.shape > 0.0,
+        "the key lights the clicked pixel"
+    );
     // The meter's table shows it.
     let cell = c
-        .find(Locator::Css(r#"#meter td[data-light="key"][data-factor="shape"]"#))
+        .find(Locator::Css(
+            r#"#meter td[data-light="key"][data-factor="shape"]"#,
+        ))
         .await
         .unwrap()
         .text()
@@ -183,17 +267,36 @@ async fn the_page_relights_meters_and_saves() {
     assert_eq!(cell, format!("{:.4}", probe.factors.shape));
 
     // Undo and redo on the page.
-    c.find(Locator::Id("undo")).await.unwrap().click().await.unwrap();
+    c.find(Locator::Id("undo"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
     wait_width_edge(&c, "0.1413880").await;
     wait_canvas(&c, "after undo", &before).await;
-    c.find(Locator::Id("redo")).await.unwrap().click().await.unwrap();
+    c.find(Locator::Id("redo"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
     wait_width_edge(&c, &value).await;
     wait_canvas(&c, "after redo", &after).await;
 
     // Save: the .rig on disk has the new value, and nothing else changed
     // (its comments intact).
-    assert_eq!(std::fs::read_to_string(&scene).unwrap(), original, "nothing written before Save");
-    c.find(Locator::Id("save")).await.unwrap().click().await.unwrap();
+    assert_eq!(
+        std::fs::read_to_string(&scene).unwrap(),
+        original,
+        "nothing written before Save"
+    );
+    c.find(Locator::Id("save"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
     let start = Instant::now();
     while std::fs::read_to_string(&scene).unwrap() == original {
         assert!(start.elapsed() < TIMEOUT, "Save wrote nothing");
@@ -203,7 +306,14 @@ async fn the_page_relights_meters_and_saves() {
     assert_eq!(saved, edited_text, "only the edited value changed");
     assert!(saved.contains(COMMENT) && saved.contains("intensity = 12.095775     # 38 W/sr / pi"));
     let reread = rig::load(&scene).unwrap();
-    let shape = reread.lights.iter().find(|l| l.name == "key").unwrap().params.shape.unwrap();
+    let shape = reread
+        .lights
+        .iter()
+        .find(|l| l.name == "key")
+        .unwrap()
+        .params
+        .shape
+        .unwrap();
     assert_eq!(shape.edges.left, value.parse::<f32>().unwrap());
 
     if let Ok(path) = std::env::var("LIGHTRIG_LIVE_SCREENSHOT") {

@@ -35,7 +35,8 @@ async fn the_outline_marks_the_keys_shape_on_the_surfaces() {
     let server = serve(&scene);
     let mut page = Page::open(&server).await;
     let plain = page.image().await;
-    page.send_json(&json!({"type": "outline", "light": "key"})).await;
+    page.send_json(&json!({"type": "outline", "light": "key"}))
+        .await;
     let outlined = page.image().await;
     // Independently: the key's shape factor at each pixel's surface point.
     let doc = rig::load(&scene).unwrap();
@@ -63,25 +64,42 @@ async fn the_outline_marks_the_keys_shape_on_the_surfaces() {
         let is_outer = px == lightrig_live::view::OUTER_COLOR;
         let is_inner = px == lightrig_live::view::INNER_COLOR;
         if !(is_outer || is_inner) {
-            assert_eq!(&plain.rgba[4 * i..4 * i + 4], &outlined.rgba[4 * i..4 * i + 4]);
+            assert_eq!(
+                &plain.rgba[4 * i..4 * i + 4],
+                &outlined.rgba[4 * i..4 * i + 4]
+            );
             continue;
         }
         let f = factor[i].expect("outlines are on surfaces");
         let (x, y) = (i % w, i / w);
-        let n: Vec<f32> = [(x.wrapping_sub(1), y), (x + 1, y), (x, y.wrapping_sub(1)), (x, y + 1)]
-            .iter()
-            .filter(|(a, b)| *a < w && *b < h)
-            .filter_map(|(a, b)| factor[b * w + a])
-            .collect();
+        let n: Vec<f32> = [
+            (x.wrapping_sub(1), y),
+            (x + 1, y),
+            (x, y.wrapping_sub(1)),
+            (x, y + 1),
+        ]
+        .iter()
+        .filter(|(a, b)| *a < w && *b < h)
+        .filter_map(|(a, b)| factor[b * w + a])
+        .collect();
         if is_outer {
             outer += 1;
-            assert!(f > 0.0 && n.iter().any(|&g| g == 0.0), "outer at {x},{y}: {f} {n:?}");
+            assert!(
+                f > 0.0 && n.contains(&0.0),
+                "outer at {x},{y}: {f} {n:?}"
+            );
         } else {
             inner += 1;
-            assert!(f >= 1.0 - 1e-6 && n.iter().any(|&g| g < 1.0 - 1e-6), "inner at {x},{y}: {f} {n:?}");
+            assert!(
+                f >= 1.0 - 1e-6 && n.iter().any(|&g| g < 1.0 - 1e-6),
+                "inner at {x},{y}: {f} {n:?}"
+            );
         }
     }
-    assert!(outer > 50 && inner > 50, "the key's two curves cross the floor and wall ({outer}, {inner})");
+    assert!(
+        outer > 50 && inner > 50,
+        "the key's two curves cross the floor and wall ({outer}, {inner})"
+    );
     server.stop();
 }
 
@@ -90,7 +108,11 @@ fn get(server: &lightrig_live::Server, path: &str) -> String {
     use std::io::{Read, Write};
     let mut s = std::net::TcpStream::connect(server.local_addr()).unwrap();
     s.set_read_timeout(Some(TIMEOUT)).unwrap();
-    write!(s, "GET {path} HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n").unwrap();
+    write!(
+        s,
+        "GET {path} HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n"
+    )
+    .unwrap();
     let mut reply = String::new();
     let _ = s.read_to_string(&mut reply);
     reply
@@ -109,7 +131,11 @@ fn the_static_handler_serves_only_its_own_files() {
     ] {
         let r = get(&server, path);
         assert!(r.starts_with("HTTP/1.1 200"), "{path}: {r}");
-        assert!(r.to_ascii_lowercase().contains(&format!("content-type: {kind}")), "{path}: {r}");
+        assert!(
+            r.to_ascii_lowercase()
+                .contains(&format!("content-type: {kind}")),
+            "{path}: {r}"
+        );
         assert!(r.contains(needle), "{path}");
     }
     for path in [
@@ -127,8 +153,14 @@ fn the_static_handler_serves_only_its_own_files() {
         "/app.js%00.rig",
     ] {
         let r = get(&server, path);
-        assert!(r.starts_with("HTTP/1.1 404") || r.starts_with("HTTP/1.1 400"), "{path}: {r}");
-        assert!(!r.contains("secret") && !r.contains("[[light]]") && !r.contains("root:"), "{path}: {r}");
+        assert!(
+            r.starts_with("HTTP/1.1 404") || r.starts_with("HTTP/1.1 400"),
+            "{path}: {r}"
+        );
+        assert!(
+            !r.contains("secret") && !r.contains("[[light]]") && !r.contains("root:"),
+            "{path}: {r}"
+        );
     }
     // The keys come from the document crate's table: every key of a light
     // with its group, kind and default.
@@ -141,7 +173,10 @@ fn the_static_handler_serves_only_its_own_files() {
     let table = lightrig_live::doc::table_keys("light").unwrap();
     assert_eq!(names, table.iter().map(|k| k.name).collect::<Vec<_>>());
     for t in ["blocker", "shadow", "texture"] {
-        assert_eq!(keys[t].as_array().unwrap().len(), lightrig_live::doc::table_keys(t).unwrap().len());
+        assert_eq!(
+            keys[t].as_array().unwrap().len(),
+            lightrig_live::doc::table_keys(t).unwrap().len()
+        );
     }
     server.stop();
 }
@@ -151,14 +186,24 @@ async fn another_sites_page_cannot_open_the_socket() {
     let (_dir, scene) = fixture();
     let server = serve(&scene);
     use tokio_tungstenite::tungstenite::client::IntoClientRequest;
-    let mut req = format!("ws://{}/ws", server.local_addr()).into_client_request().unwrap();
-    req.headers_mut().insert("Origin", "http://evil.example".parse().unwrap());
+    let mut req = format!("ws://{}/ws", server.local_addr())
+        .into_client_request()
+        .unwrap();
+    req.headers_mut()
+        .insert("Origin", "http://evil.example".parse().unwrap());
     let r = tokio_tungstenite::connect_async(req).await;
     assert!(r.is_err(), "a cross-origin WebSocket is refused");
-    let mut req = format!("ws://{}/ws", server.local_addr()).into_client_request().unwrap();
-    req.headers_mut()
-        .insert("Origin", format!("http://{}", server.local_addr()).parse().unwrap());
-    assert!(tokio_tungstenite::connect_async(req).await.is_ok(), "the page's own origin is accepted");
+    let mut req = format!("ws://{}/ws", server.local_addr())
+        .into_client_request()
+        .unwrap();
+    req.headers_mut().insert(
+        "Origin",
+        format!("http://{}", server.local_addr()).parse().unwrap(),
+    );
+    assert!(
+        tokio_tungstenite::connect_async(req).await.is_ok(),
+        "the page's own origin is accepted"
+    );
     server.stop();
 }
 
@@ -192,12 +237,20 @@ async fn hostile_messages_are_answered_with_errors_and_change_nothing() {
     }
     let deep = "[".repeat(200_000);
     page.send(&deep).await;
-    assert!(page.text("error").await["message"].as_str().unwrap().starts_with("not JSON"));
+    assert!(page.text("error").await["message"]
+        .as_str()
+        .unwrap()
+        .starts_with("not JSON"));
     page.socket
-        .send(tokio_tungstenite::tungstenite::Message::Binary(vec![0u8; 64].into()))
+        .send(tokio_tungstenite::tungstenite::Message::Binary(
+            vec![0u8; 64].into(),
+        ))
         .await
         .unwrap();
-    assert!(page.text("error").await["message"].as_str().unwrap().contains("JSON text"));
+    assert!(page.text("error").await["message"]
+        .as_str()
+        .unwrap()
+        .contains("JSON text"));
 
     // An out-of-range value: the reader's error, with file, line and key;
     // the file untouched.
@@ -206,7 +259,11 @@ async fn hostile_messages_are_answered_with_errors_and_change_nothing() {
     assert_eq!(e["source"], "edit");
     assert_eq!(e["kind"], "out of range");
     assert_eq!(e["file"], scene.display().to_string());
-    let line = original.lines().position(|l| l.starts_with("width_edge")).unwrap() + 1;
+    let line = original
+        .lines()
+        .position(|l| l.starts_with("width_edge"))
+        .unwrap()
+        + 1;
     assert_eq!(e["line"], line);
     assert!(e["key"].as_str().unwrap().contains("width_edge"), "{e}");
     // A key the format does not know, and a word out of its list.
@@ -214,11 +271,18 @@ async fn hostile_messages_are_answered_with_errors_and_change_nothing() {
     let e = page.text("error").await;
     assert_eq!(e["kind"], "unknown key");
     assert_eq!(e["help"], "did you mean `width`?");
-    page.send_json(&edit("key", "edge_curve", "\"bicubic\"")).await;
+    page.send_json(&edit("key", "edge_curve", "\"bicubic\""))
+        .await;
     assert_eq!(page.text("error").await["kind"], "invalid value");
     // A message larger than the limit closes nothing but is refused.
-    let huge = format!("{{\"type\":\"undo\",\"pad\":\"{}\"}}", "x".repeat(lightrig_live::protocol::MAX_MESSAGE_BYTES));
-    let _ = page.socket.send(tokio_tungstenite::tungstenite::Message::Text(huge.into())).await;
+    let huge = format!(
+        "{{\"type\":\"undo\",\"pad\":\"{}\"}}",
+        "x".repeat(lightrig_live::protocol::MAX_MESSAGE_BYTES)
+    );
+    let _ = page
+        .socket
+        .send(tokio_tungstenite::tungstenite::Message::Text(huge.into()))
+        .await;
 
     // Nothing changed on disk, and the server still serves: a new page
     // gets the same image, and a valid edit still applies.
@@ -226,9 +290,16 @@ async fn hostile_messages_are_answered_with_errors_and_change_nothing() {
     let mut second = Page::open(&server).await;
     assert_eq!(second.image().await.rgba, first.rgba);
     second.send_json(&edit("key", "intensity", "6")).await;
-    let img = second.error_or_update().await.expect("a valid edit applies");
+    let img = second
+        .error_or_update()
+        .await
+        .expect("a valid edit applies");
     assert_ne!(img.rgba, first.rgba);
-    assert_eq!(std::fs::read_to_string(&scene).unwrap(), original, "edits are not saved until Save");
+    assert_eq!(
+        std::fs::read_to_string(&scene).unwrap(),
+        original,
+        "edits are not saved until Save"
+    );
     server.stop();
 }
 
@@ -278,8 +349,10 @@ async fn edits_from_two_pages_apply_in_the_order_they_arrive() {
     // go in its own order.
     let n = 12;
     for i in 1..=n {
-        a.send_json(&edit("key", "intensity", &format!("1.{i:02}"))).await;
-        b.send_json(&edit("key", "intensity", &format!("2.{i:02}"))).await;
+        a.send_json(&edit("key", "intensity", &format!("1.{i:02}")))
+            .await;
+        b.send_json(&edit("key", "intensity", &format!("2.{i:02}")))
+            .await;
     }
     // Each page's probe follows its edits through the one channel: once
     // both meters are back, every edit has been applied.
@@ -290,7 +363,10 @@ async fn edits_from_two_pages_apply_in_the_order_they_arrive() {
     let seen_b = states_until_meter(&mut b).await;
     let mut c = Page::open(&server).await;
     let last = key_value(&c.text("state").await, "intensity").unwrap();
-    assert!(last == format!("1.{n:02}") || last == format!("2.{n:02}"), "{last}");
+    assert!(
+        last == format!("1.{n:02}") || last == format!("2.{n:02}"),
+        "{last}"
+    );
     // Both pages converge on that document.
     settle(&mut a, seen_a.last(), &last).await;
     settle(&mut b, seen_b.last(), &last).await;
@@ -318,7 +394,10 @@ async fn edits_from_two_pages_apply_in_the_order_they_arrive() {
             .filter(|v| v.starts_with(page))
             .map(|v| v[2..].parse().unwrap())
             .collect();
-        assert!(seq.windows(2).all(|w| w[0] < w[1]), "page {page}'s edits out of order: {history:?}");
+        assert!(
+            seq.windows(2).all(|w| w[0] < w[1]),
+            "page {page}'s edits out of order: {history:?}"
+        );
     }
     assert!(history.len() >= 2, "{history:?}");
     server.stop();
@@ -337,7 +416,11 @@ async fn a_file_saved_broken_shows_its_error_and_the_server_keeps_serving() {
     let e = page.text("error").await;
     assert_eq!(e["source"], "file");
     assert_eq!(e["file"], scene.display().to_string());
-    let line = broken.lines().position(|l| l.starts_with("roundness")).unwrap() + 1;
+    let line = broken
+        .lines()
+        .position(|l| l.starts_with("roundness"))
+        .unwrap()
+        + 1;
     assert_eq!(e["line"], line);
     assert!(e["key"].as_str().unwrap().contains("roundness"), "{e}");
     // The last good image stays; a new page still gets it.
@@ -379,10 +462,19 @@ async fn save_writes_the_value_where_it_is_and_keeps_the_rest() {
     let on_disk = std::fs::read_to_string(&scene).unwrap();
     assert_eq!(
         on_disk,
-        original.replace("intensity = 12.095775     # 38 W/sr / pi", "intensity = 9.5     # 38 W/sr / pi")
+        original.replace(
+            "intensity = 12.095775     # 38 W/sr / pi",
+            "intensity = 9.5     # 38 W/sr / pi"
+        )
     );
-    assert!(!on_disk.contains("cutoff"), "the refused batch wrote nothing");
-    assert_eq!(std::fs::read_to_string(scene.with_file_name("base.rig")).unwrap(), base);
+    assert!(
+        !on_disk.contains("cutoff"),
+        "the refused batch wrote nothing"
+    );
+    assert_eq!(
+        std::fs::read_to_string(scene.with_file_name("base.rig")).unwrap(),
+        base
+    );
     // Saving is not a change on disk the watcher reloads: no new image.
     let state = page.text("state").await;
     assert_eq!(state["dirty"], false);

@@ -206,7 +206,12 @@ impl EditSession {
     /// TOML source text: the file that sets it last in merge order.
     /// `None` when no file sets it.
     #[must_use]
-    pub fn value_of(&self, table: &str, name: Option<&str>, key: &str) -> Option<(PathBuf, String)> {
+    pub fn value_of(
+        &self,
+        table: &str,
+        name: Option<&str>,
+        key: &str,
+    ) -> Option<(PathBuf, String)> {
         let root: DocumentMut = self.text.parse().ok()?;
         let found = std::iter::once((&self.root, &root))
             .chain(self.includes.iter().map(|(p, d)| (p, d)))

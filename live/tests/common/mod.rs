@@ -24,9 +24,16 @@ pub fn fixture() -> (tempfile::TempDir, PathBuf) {
     let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
     let dir = tempfile::tempdir().unwrap();
     let base = std::fs::read_to_string(examples.join("base.rig")).unwrap();
-    std::fs::write(dir.path().join("base.rig"), base.replace("spp = 4", "spp = 1")).unwrap();
+    std::fs::write(
+        dir.path().join("base.rig"),
+        base.replace("spp = 4", "spp = 1"),
+    )
+    .unwrap();
     let fig02 = std::fs::read_to_string(examples.join("fig02.rig")).unwrap();
-    let fig02 = fig02.replace("[[light]]\nname = \"key\"", &format!("{COMMENT}\n[[light]]\nname = \"key\""));
+    let fig02 = fig02.replace(
+        "[[light]]\nname = \"key\"",
+        &format!("{COMMENT}\n[[light]]\nname = \"key\""),
+    );
     assert!(fig02.contains(COMMENT), "the fixture has its comment");
     let path = dir.path().join("fig02.rig");
     std::fs::write(&path, fig02).unwrap();
@@ -40,7 +47,8 @@ pub fn serve(scene: &Path) -> lightrig_live::Server {
     lightrig_live::start(&options).expect("the server starts")
 }
 
-type Socket = tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
+type Socket =
+    tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
 
 /// One page's connection.
 pub struct Page {
@@ -144,7 +152,10 @@ pub fn decode(b: &[u8]) -> Image {
     let n = u32::from_le_bytes(b[4..8].try_into().unwrap()) as usize;
     let meta: Value = serde_json::from_slice(&b[8..8 + n]).unwrap();
     let rgba = b[8 + n..].to_vec();
-    let (w, h) = (meta["width"].as_u64().unwrap(), meta["height"].as_u64().unwrap());
+    let (w, h) = (
+        meta["width"].as_u64().unwrap(),
+        meta["height"].as_u64().unwrap(),
+    );
     assert_eq!(rgba.len() as u64, w * h * 4);
     Image { meta, rgba }
 }

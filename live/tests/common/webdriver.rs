@@ -42,7 +42,11 @@ pub fn start_driver() -> Driver {
         std::path::Path::new(CHROMIUM).exists(),
         "{CHROMIUM} is missing: the browser test needs Debian's chromium and chromium-driver (`{INSTALL}`)"
     );
-    let port = TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
+    let port = TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
     let child = Command::new(chromedriver())
         .arg(format!("--port={port}"))
         .arg("--allowed-ips=127.0.0.1")
@@ -52,7 +56,10 @@ pub fn start_driver() -> Driver {
         .unwrap_or_else(|e| panic!("cannot start chromedriver ({e}); install it with `{INSTALL}`"));
     let start = Instant::now();
     while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
-        assert!(start.elapsed() < Duration::from_secs(30), "chromedriver did not listen");
+        assert!(
+            start.elapsed() < Duration::from_secs(30),
+            "chromedriver did not listen"
+        );
         std::thread::sleep(Duration::from_millis(50));
     }
     Driver { child, port }
@@ -99,6 +106,9 @@ pub async fn canvas(c: &Client) -> Vec<u8> {
         )
         .await
         .unwrap();
-    v.as_array().unwrap().iter().map(|x| x.as_u64().unwrap() as u8).collect()
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_u64().unwrap() as u8)
+        .collect()
 }
-

@@ -206,15 +206,28 @@ impl Engine {
             if batch.iter().any(|c| matches!(c, Command::Shutdown)) {
                 return;
             }
-            let mut fx = Effects::default();
-            for command in coalesce(batch) {
-                self.command(command, &mut fx);
+            // A bug here must not take the server down: the pages hear of
+            // it and the thread goes on with the next messages.
+            let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                let mut fx = Effects::default();
+                for command in coalesce(batch) {
+                    self.command(command, &mut fx);
+                }
+                if self.last_poll.elapsed() >= POLL {
+                    self.last_poll = Instant::now();
+                    self.poll(&mut fx);
+                }
+                self.finish(fx);
+            }));
+            if let Err(panic) = run {
+                let what = panic
+                    .downcast_ref::<&str>()
+                    .map(|s| (*s).to_string())
+                    .or_else(|| panic.downcast_ref::<String>().cloned())
+                    .unwrap_or_default();
+                let e = plain_error("internal", None, format!("internal error (please report it): {what}"));
+                self.broadcast(&e);
             }
-            if self.last_poll.elapsed() >= POLL {
-                self.last_poll = Instant::now();
-                self.poll(&mut fx);
-            }
-            self.finish(fx);
         }
     }
 
@@ -317,7 +330,9 @@ impl Engine {
                             message: format!("pixel ({x}, {y}) is outside the {w}×{h} image"),
                             key: None,
                         };
-                        let _ = self.clients[&client].sink.text.try_send(e.to_json());
+                        if let Some(c) = self.clients.get(&client) {
+                            let _ = c.sink.text.try_send(e.to_json());
+                        }
                         return;
                     }
                 }

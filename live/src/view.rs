@@ -52,15 +52,46 @@ fn thresholds() -> &'static [f32; 255] {
     })
 }
 
-/// Linear to 8-bit sRGB, exactly [`render::output::to_srgb8`] (clamped,
-/// NaN to 0), by a search of the 255 thresholds instead of a power.
+/// Buckets of positive floats below 1 by their top bits (exponent and 8
+/// bits of mantissa): each holds the code at its start and the one
+/// threshold inside it, if any (the sRGB curve rises by less than one code
+/// across a bucket, so there is at most one).
+const BUCKET_SHIFT: u32 = 15;
+
+fn buckets() -> &'static [(u8, f32)] {
+    static B: OnceLock<Vec<(u8, f32)>> = OnceLock::new();
+    B.get_or_init(|| {
+        let t = thresholds();
+        let n = (1.0f32.to_bits() >> BUCKET_SHIFT) as usize;
+        (0..n)
+            .map(|b| {
+                let start = f32::from_bits((b as u32) << BUCKET_SHIFT);
+                let end = f32::from_bits(((b as u32 + 1) << BUCKET_SHIFT) - 1);
+                let code = t.partition_point(|&x| x <= start);
+                let last = t.partition_point(|&x| x <= end);
+                debug_assert!(last - code <= 1, "one threshold per bucket");
+                let next = if last > code { t[code] } else { f32::INFINITY };
+                (code as u8, next)
+            })
+            .collect()
+    })
+}
+
+/// Linear to 8-bit sRGB, exactly [`render::output::to_srgb8`] (clamped to
+/// [0, 1], NaN to 0), by a table lookup and one comparison instead of a
+/// power.
 #[inline]
 #[must_use]
 pub fn srgb8(linear: f32) -> u8 {
-    if linear.is_nan() {
+    // NaN and everything at or below 0 (-0.0 too) encode to 0.
+    if !(linear > 0.0) {
         return 0;
     }
-    thresholds().partition_point(|&t| t <= linear) as u8
+    if linear >= 1.0 {
+        return 255;
+    }
+    let (code, next) = buckets()[(linear.to_bits() >> BUCKET_SHIFT) as usize];
+    code + u8::from(linear >= next)
 }
 
 /// The linear RGB of every pixel of `frame` as `view` shows it (before
@@ -143,8 +174,16 @@ mod tests {
             let x = i as f32 / 10_000.0 - 0.5;
             assert_eq!(srgb8(x), render::output::to_srgb8(x), "{x}");
         }
-        for x in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -0.0] {
+        for x in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -0.0, 0.0, 1.0, f32::MIN_POSITIVE, 1e-45] {
             assert_eq!(srgb8(x), render::output::to_srgb8(x), "{x}");
+        }
+        // Every float of [0, 1] whose bits are a multiple of 97 (about
+        // 11 million of the 1.07 billion).
+        let mut bits = 0u32;
+        while bits <= 1.0f32.to_bits() {
+            let x = f32::from_bits(bits);
+            assert_eq!(srgb8(x), render::output::to_srgb8(x), "{x}");
+            bits += 97;
         }
     }
 }

@@ -123,7 +123,11 @@ function namesOf(v) {
 function send(msg) {
   if (ws && ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(msg));
 }
-function sendView() { send({ type: "view", layer: view.layer, solo: view.solo, exposure: view.exposure }); }
+let viewSentAt = 0;
+function sendView() {
+  viewSentAt = performance.now();
+  send({ type: "view", layer: view.layer, solo: view.solo, exposure: view.exposure });
+}
 
 function edit(table, name, key, value, group) {
   const e = { table, name, key, value };
@@ -420,6 +424,10 @@ function drawFrame(buf) {
   ctx.putImageData(new ImageData(new Uint8ClampedArray(buf, 8 + n, w * h * 4), w, h), 0, 0);
   live.frames++;
   live.lastMeta = meta;
+  // From the message that asked for this image to the image on screen.
+  const now = performance.now();
+  if (meta.updated && inflight > 0) live.lastScreenMs = now - sentAt;
+  else if (!meta.updated && viewSentAt) { live.lastScreenMs = now - viewSentAt; viewSentAt = 0; }
   if (!meta.coarse) {
     const shown = inflight > 0 ? ` · ${(performance.now() - sentAt).toFixed(0)} ms to screen` : "";
     const coarse = meta.coarse_ms != null ? ` (coarse ${meta.coarse_ms.toFixed(0)} ms)` : "";

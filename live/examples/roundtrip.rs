@@ -26,10 +26,16 @@ async fn main() {
         .unwrap();
     // Waits for the next image; returns its size and its metadata.
     async fn image(
-        ws: &mut tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>,
+        ws: &mut tokio_tungstenite::WebSocketStream<
+            tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>,
+        >,
     ) -> (usize, serde_json::Value) {
         loop {
-            let m = tokio::time::timeout(Duration::from_secs(600), ws.next()).await.unwrap().unwrap().unwrap();
+            let m = tokio::time::timeout(Duration::from_secs(600), ws.next())
+                .await
+                .unwrap()
+                .unwrap()
+                .unwrap();
             if let Message::Binary(b) = m {
                 let n = u32::from_le_bytes(b[4..8].try_into().unwrap()) as usize;
                 let meta: serde_json::Value = serde_json::from_slice(&b[8..8 + n]).unwrap();
@@ -49,7 +55,10 @@ async fn main() {
     let mut bytes = 0;
     for i in 0..20 {
         let start = Instant::now();
-        let msg = format!(r#"{{"type":"view","exposure":{}}}"#, if i % 2 == 0 { 0.5 } else { 0.0 });
+        let msg = format!(
+            r#"{{"type":"view","exposure":{}}}"#,
+            if i % 2 == 0 { 0.5 } else { 0.0 }
+        );
         ws.send(Message::Text(msg.into())).await.unwrap();
         let (n, meta) = image(&mut ws).await;
         view.push(start.elapsed().as_secs_f64() * 1e3);

@@ -225,7 +225,11 @@ impl Engine {
                     .map(|s| (*s).to_string())
                     .or_else(|| panic.downcast_ref::<String>().cloned())
                     .unwrap_or_default();
-                let e = plain_error("internal", None, format!("internal error (please report it): {what}"));
+                let e = plain_error(
+                    "internal",
+                    None,
+                    format!("internal error (please report it): {what}"),
+                );
                 self.broadcast(&e);
             }
         }

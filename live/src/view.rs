@@ -84,7 +84,7 @@ fn buckets() -> &'static [(u8, f32)] {
 #[must_use]
 pub fn srgb8(linear: f32) -> u8 {
     // NaN and everything at or below 0 (-0.0 too) encode to 0.
-    if !(linear > 0.0) {
+    if linear.is_nan() || linear <= 0.0 {
         return 0;
     }
     if linear >= 1.0 {
@@ -174,7 +174,17 @@ mod tests {
             let x = i as f32 / 10_000.0 - 0.5;
             assert_eq!(srgb8(x), render::output::to_srgb8(x), "{x}");
         }
-        for x in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -0.0, 0.0, 1.0, f32::MIN_POSITIVE, 1e-45] {
+        for x in [
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            1e30,
+            -0.0,
+            0.0,
+            1.0,
+            f32::MIN_POSITIVE,
+            1e-45,
+        ] {
             assert_eq!(srgb8(x), render::output::to_srgb8(x), "{x}");
         }
         // Every float of [0, 1] whose bits are a multiple of 97 (about

@@ -84,10 +84,7 @@ async fn the_outline_marks_the_keys_shape_on_the_surfaces() {
         .collect();
         if is_outer {
             outer += 1;
-            assert!(
-                f > 0.0 && n.contains(&0.0),
-                "outer at {x},{y}: {f} {n:?}"
-            );
+            assert!(f > 0.0 && n.contains(&0.0), "outer at {x},{y}: {f} {n:?}");
         } else {
             inner += 1;
             assert!(

@@ -155,11 +155,11 @@ impl Engine {
         root: &Path,
         size: Option<(u32, u32)>,
         options: RelightOptions,
-    ) -> Result<Self, crate::StartError> {
-        let session = EditSession::open(root).map_err(crate::StartError::Document)?;
+    ) -> Result<Self, crate::error::StartError> {
+        let session = EditSession::open(root).map_err(crate::error::StartError::Document)?;
         let doc = sized(session.document(), size);
         let start = Instant::now();
-        let relighter = Relighter::new(doc, options).map_err(crate::StartError::Render)?;
+        let relighter = Relighter::new(doc, options).map_err(crate::error::StartError::Render)?;
         let timing = Timing {
             change: "rendered".into(),
             time: start.elapsed(),

@@ -33,6 +33,11 @@ fn render_modules_import_in_no_circle() {
 }
 
 #[test]
+fn live_modules_import_in_no_circle() {
+    assert_no_circle("live");
+}
+
+#[test]
 fn light_and_math_crates_import_in_no_circle() {
     for krate in [
         "lightrig",

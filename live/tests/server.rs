@@ -477,3 +477,54 @@ async fn save_writes_the_value_where_it_is_and_keeps_the_rest() {
     assert_eq!(state["dirty"], false);
     server.stop();
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_edit_the_renderer_rejects_keeps_the_image_and_is_never_saved() {
+    let (_dir, scene) = fixture();
+    let original = std::fs::read_to_string(&scene).unwrap();
+    let server = serve(&scene);
+    let mut page = Page::open(&server).await;
+    let first = page.image().await;
+    // A cookie whose image does not exist: the reader accepts it (files
+    // are the renderer's to open), the renderer does not.
+    page.send_json(&json!({"type": "edit", "edits": [
+        {"table": "texture", "name": "gobo", "key": "kind", "value": "\"cookie\""},
+        {"table": "texture", "name": "gobo", "key": "file", "value": "\"no-such-gobo.png\""},
+        {"table": "light", "name": "key", "key": "textures", "value": "[\"gobo\"]"},
+    ]}))
+    .await;
+    let e = page.text("error").await;
+    assert_eq!(e["source"], "render", "{e}");
+    assert!(e["message"].as_str().unwrap().contains("no-such-gobo.png"), "{e}");
+    // The last good image stays, for this page and a new one.
+    let mut second = Page::open(&server).await;
+    assert_eq!(second.image().await.rgba, first.rgba);
+    page.send_json(&json!({"type": "save"})).await;
+    let e = page.text("error").await;
+    assert_eq!(e["source"], "save");
+    assert!(e["message"].as_str().unwrap().contains("not saved"), "{e}");
+    assert_eq!(std::fs::read_to_string(&scene).unwrap(), original);
+    // Undo brings back a document that renders; saving is allowed again.
+    page.send_json(&json!({"type": "undo"})).await;
+    let img = page.updated_image().await;
+    assert_eq!(img.rgba, first.rgba);
+    server.stop();
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_edit_of_a_light_from_an_included_file_applies_and_saves() {
+    let (_dir, scene) = fixture();
+    let server = serve(&scene);
+    let mut page = Page::open(&server).await;
+    let first = page.image().await;
+    page.send_json(&edit("fill1", "intensity", "4")).await;
+    let img = page.error_or_update().await.expect("the edit applies");
+    assert_ne!(img.rgba, first.rgba);
+    page.send_json(&json!({"type": "save"})).await;
+    page.text("saved").await;
+    let doc = rig::load(&scene).unwrap();
+    let fill = doc.lights.iter().find(|l| l.name == "fill1").unwrap();
+    assert_eq!(fill.params.intensity, 4.0);
+    assert_eq!(img.rgba, expected_rgba(&doc));
+    server.stop();
+}

@@ -495,7 +495,10 @@ async fn an_edit_the_renderer_rejects_keeps_the_image_and_is_never_saved() {
     .await;
     let e = page.text("error").await;
     assert_eq!(e["source"], "render", "{e}");
-    assert!(e["message"].as_str().unwrap().contains("no-such-gobo.png"), "{e}");
+    assert!(
+        e["message"].as_str().unwrap().contains("no-such-gobo.png"),
+        "{e}"
+    );
     // The last good image stays, for this page and a new one.
     let mut second = Page::open(&server).await;
     assert_eq!(second.image().await.rgba, first.rgba);

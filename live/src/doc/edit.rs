@@ -332,3 +332,77 @@ fn collect(path: &Path, text: &str, out: &mut Vec<(PathBuf, DocumentMut)>, depth
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BASE: &str = "[[light]]\nname = \"fill\"\nintensity = 2\n";
+    const ROOT: &str = "include = [\"base.rig\"]\n\n# The key.\n[[light]]\nname = \"key\"\nwidth = 0.3   # tan 16.7°\n";
+
+    fn files() -> (tempfile::TempDir, PathBuf) {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("base.rig"), BASE).unwrap();
+        let root = dir.path().join("shot.rig");
+        std::fs::write(&root, ROOT).unwrap();
+        (dir, root)
+    }
+
+    fn set(table: &str, name: &str, key: &str, value: &str) -> Edit {
+        Edit {
+            table: table.into(),
+            name: Some(name.into()),
+            key: key.into(),
+            value: Some(value.into()),
+        }
+    }
+
+    #[test]
+    fn edits_keep_comments_and_undo_redo_and_save() {
+        let (_dir, root) = files();
+        let mut s = EditSession::open(&root).unwrap();
+        assert_eq!(s.files().len(), 2);
+        assert_eq!(s.value_of("light", Some("key"), "width").unwrap().1, "0.3");
+        assert!(s.value_of("light", Some("fill"), "intensity").unwrap().0.ends_with("base.rig"));
+        s.apply(&[set("light", "key", "width", "0.4")]).unwrap();
+        assert!(s.is_dirty());
+        assert_eq!(s.document().lights[1].params.shape.unwrap().width, 0.4);
+        // Out of range: refused with the reader's error, nothing changed.
+        let e = s.apply(&[set("light", "key", "width", "-1")]).unwrap_err();
+        assert_eq!((e.line(), e.key()), (Some(6), "[[light]] \"key\" → width"));
+        assert_eq!(s.value_of("light", Some("key"), "width").unwrap().1, "0.4");
+        // A light of the included file: an override table in the root.
+        s.apply(&[set("light", "fill", "intensity", "3")]).unwrap();
+        assert_eq!(s.document().lights[0].params.intensity, 3.0);
+        assert!(s.undo().is_some());
+        assert_eq!(s.document().lights[0].params.intensity, 2.0);
+        assert!(s.redo().is_some());
+        assert!(s.redo().is_none());
+        assert_eq!(s.save().unwrap(), vec![root.clone()]);
+        assert!(!s.is_dirty());
+        let text = std::fs::read_to_string(&root).unwrap();
+        assert!(text.starts_with(
+            "include = [\"base.rig\"]\n\n# The key.\n[[light]]\nname = \"key\"\nwidth = 0.4   # tan 16.7°\n"
+        ), "{text}");
+        assert_eq!(std::fs::read_to_string(root.with_file_name("base.rig")).unwrap(), BASE);
+        assert_eq!(rig::load(&root).unwrap().lights[0].params.intensity, 3.0);
+        // Removing a key.
+        let mut remove = set("light", "key", "width", "");
+        remove.value = None;
+        s.apply(&[remove]).unwrap();
+        assert!(s.value_of("light", Some("key"), "width").is_none());
+    }
+
+    #[test]
+    fn a_broken_file_on_disk_leaves_the_session_as_it_was() {
+        let (_dir, root) = files();
+        let mut s = EditSession::open(&root).unwrap();
+        std::fs::write(&root, ROOT.replace("0.3", "\"wide\"")).unwrap();
+        let e = s.reload().unwrap_err();
+        assert_eq!(e.line(), Some(6));
+        assert_eq!(s.document().lights[1].params.shape.unwrap().width, 0.3);
+        std::fs::write(&root, ROOT.replace("0.3", "0.5")).unwrap();
+        s.reload().unwrap();
+        assert_eq!(s.document().lights[1].params.shape.unwrap().width, 0.5);
+    }
+}

@@ -263,17 +263,23 @@ function control(table, name, k) {
       fields.push(f);
     }
     ctl.append(...fields);
-    if (kd.type === "color" && v.length === 3) {
-      const sw = el("span", { class: "swatch" });
-      sw.style.background = `rgb(${v.map((c) => Math.round(255 * Math.pow(Math.min(Math.max(c, 0), 1), 1 / 2.2))).join(",")})`;
-      ctl.append(sw);
+    if (kd.type === "color") {
+      // A picker for the color (sRGB on screen, linear in the file);
+      // values above 1 stay typed in the fields.
+      const pick = el("input", { type: "color", class: "swatch", title: "pick a color", value: v.length === 3 ? hexOf(v) : "#ffffff", dataset: { ...data, role: "picker" } });
+      pick.addEventListener("change", () => {
+        const lin = [1, 3, 5].map((i) => toLinear(parseInt(pick.value.slice(i, i + 2), 16) / 255));
+        commit("[" + lin.map((x) => num(Number(x.toPrecision(4)))).join(", ") + "]");
+      });
+      ctl.append(pick);
     }
     if (!v.length && k.def.text) fields[0].placeholder = k.def.text;
   } else {
     // Names, globs, text, paths.
     const list = kd.type === "names" || kd.type === "globs";
     const shown = set ? (list ? namesOf(cur).join(", ") : String(cur.value ?? cur.text)) : "";
-    const t = el("input", { class: "text", type: "text", value: shown, placeholder: k.def.text, dataset: data });
+    const hint = list && Array.isArray(k.def.value) ? (k.def.value.join(", ") || "(none)") : k.def.text;
+    const t = el("input", { class: "text", type: "text", value: shown, placeholder: hint, dataset: data });
     t.addEventListener("change", () => {
       if (t.value.trim() === "" && !list) return commit(null);
       commit(list ? tomlList(t.value) : tomlString(t.value));
@@ -285,6 +291,16 @@ function control(table, name, k) {
     ? el("button", { class: "reset", title: "remove the key (back to its default)", onclick: () => commit(null) }, "↺")
     : el("span");
   return el("div", { class: "row" + (set ? "" : " unset"), title }, el("label", {}, k.name), ctl, reset);
+}
+
+// sRGB transfer curves (IEC 61966-2-1), for the color picker.
+function toSrgb(c) {
+  c = Math.min(Math.max(c, 0), 1);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * Math.pow(c, 1 / 2.4) - 0.055;
+}
+function toLinear(s) { return s <= 0.04045 ? s / 12.92 : Math.pow((s + 0.055) / 1.055, 2.4); }
+function hexOf(rgb) {
+  return "#" + rgb.map((c) => Math.round(255 * toSrgb(Number(c) || 0)).toString(16).padStart(2, "0")).join("");
 }
 
 function groupBox(path, label, defaultOpen, rows) {
@@ -514,8 +530,9 @@ function showError(e) {
   const box = $("error");
   const loc = [e.file, e.line, e.column].filter((x) => x != null && x !== "").join(":");
   const where = [loc, e.key].filter(Boolean).join(": ");
-  box.replaceChildren(el("span", { class: "where" }, where ? where + ": " : ""), e.message || "",
-    e.help ? el("div", { class: "help" }, "help: " + e.help) : null);
+  const parts = [el("span", { class: "where" }, where ? where + ": " : ""), e.message || ""];
+  if (e.help) parts.push(el("div", { class: "help" }, "help: " + e.help));
+  box.replaceChildren(...parts);
   box.dataset.source = e.source || "";
   box.hidden = false;
   if (e.source === "message" || e.source === "edit") {

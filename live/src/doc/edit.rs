@@ -363,7 +363,11 @@ mod tests {
         let mut s = EditSession::open(&root).unwrap();
         assert_eq!(s.files().len(), 2);
         assert_eq!(s.value_of("light", Some("key"), "width").unwrap().1, "0.3");
-        assert!(s.value_of("light", Some("fill"), "intensity").unwrap().0.ends_with("base.rig"));
+        assert!(s
+            .value_of("light", Some("fill"), "intensity")
+            .unwrap()
+            .0
+            .ends_with("base.rig"));
         s.apply(&[set("light", "key", "width", "0.4")]).unwrap();
         assert!(s.is_dirty());
         assert_eq!(s.document().lights[1].params.shape.unwrap().width, 0.4);
@@ -384,7 +388,10 @@ mod tests {
         assert!(text.starts_with(
             "include = [\"base.rig\"]\n\n# The key.\n[[light]]\nname = \"key\"\nwidth = 0.4   # tan 16.7°\n"
         ), "{text}");
-        assert_eq!(std::fs::read_to_string(root.with_file_name("base.rig")).unwrap(), BASE);
+        assert_eq!(
+            std::fs::read_to_string(root.with_file_name("base.rig")).unwrap(),
+            BASE
+        );
         assert_eq!(rig::load(&root).unwrap().lights[0].params.intensity, 3.0);
         // Removing a key.
         let mut remove = set("light", "key", "width", "");

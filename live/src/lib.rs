@@ -29,8 +29,13 @@
 //! page. Queued edits of one key (a slider drag) are coalesced, so the
 //! engine never falls behind the mouse. Images travel as binary WebSocket
 //! messages of raw 8-bit sRGB RGBA that the page puts into a canvas: on
-//! the loopback this is faster than encoding PNG or JPEG (see
-//! `benches/transport.rs`). The HTTP side is axum over tokio; the page is
+//! the loopback this is faster than encoding PNG or JPEG. Measured at
+//! 1920×1080 on 2 cores (release build, `benches/transport.rs` and
+//! `examples/roundtrip.rs`): composing the 8.3 MB image takes 5.1 ms, a
+//! fast PNG encoding of it 10.7 ms more and a JPEG (quality 90) 48 ms
+//! more; from a change of view to the whole image received by a client on
+//! the loopback takes 9.8 ms (median), and to the image on headless
+//! chromium's canvas 31 ms. The HTTP side is axum over tokio; the page is
 //! plain HTML, CSS and JavaScript built into the binary.
 //!
 //! # Example

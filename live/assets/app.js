@@ -44,6 +44,10 @@ function tagged(v) {
   return ["Text", null];
 }
 
+// rig::keys spells groups in snake_case ("cut"); the panels' labels key
+// on the capitalized name.
+function capital(s) { s = String(s); return s.charAt(0).toUpperCase() + s.slice(1); }
+
 function normKind(raw) {
   const [tag, body] = tagged(raw);
   const t = String(tag).toLowerCase();
@@ -73,7 +77,7 @@ function normKeys(json) {
   const out = {};
   for (const [table, keys] of Object.entries(json)) {
     out[table] = keys.map((k) => ({
-      name: k.name, group: tagged(k.group)[0], kind: normKind(k.kind),
+      name: k.name, group: capital(tagged(k.group)[0]), kind: normKind(k.kind),
       def: normDefault(k.default), unit: k.unit || "", doc: k.doc || "",
     }));
   }

@@ -87,8 +87,8 @@ fn render_error(e: &RenderError, file: &Path) -> Value {
     plain_error("render", Some(file), e.to_string())
 }
 
-fn save_error(e: &SaveError, file: &Path) -> Value {
-    plain_error("save", Some(file), format!("cannot save: {e}"))
+fn save_error(e: &SaveError) -> Value {
+    rig_error(e, "save")
 }
 
 type Stamp = Option<(SystemTime, u64)>;
@@ -377,7 +377,7 @@ impl Engine {
                 self.broadcast(&json!({"type": "saved", "files": files}));
                 self.broadcast(&self.state());
             }
-            Err(e) => self.send(client, &save_error(&e, &self.root)),
+            Err(e) => self.send(client, &save_error(&e)),
         }
     }
 

@@ -485,18 +485,17 @@ async fn an_edit_the_renderer_rejects_keeps_the_image_and_is_never_saved() {
     let server = serve(&scene);
     let mut page = Page::open(&server).await;
     let first = page.image().await;
-    // A cookie whose image does not exist: the reader accepts it (files
-    // are the renderer's to open), the renderer does not.
+    // An `intensity_at` target behind the key: the reader accepts any
+    // point, the light (compiled by the renderer) finds that it receives
+    // no light there.
     page.send_json(&json!({"type": "edit", "edits": [
-        {"table": "texture", "name": "gobo", "key": "kind", "value": "\"cookie\""},
-        {"table": "texture", "name": "gobo", "key": "file", "value": "\"no-such-gobo.png\""},
-        {"table": "light", "name": "key", "key": "textures", "value": "[\"gobo\"]"},
+        {"table": "light", "name": "key", "key": "intensity_at", "value": "[0, -50, 0]"},
     ]}))
     .await;
     let e = page.text("error").await;
     assert_eq!(e["source"], "render", "{e}");
     assert!(
-        e["message"].as_str().unwrap().contains("no-such-gobo.png"),
+        e["message"].as_str().unwrap().contains("intensity_at"),
         "{e}"
     );
     // The last good image stays, for this page and a new one.
@@ -517,6 +516,9 @@ async fn an_edit_the_renderer_rejects_keeps_the_image_and_is_never_saved() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_edit_of_a_light_from_an_included_file_applies_and_saves() {
     let (_dir, scene) = fixture();
+    let root = std::fs::read_to_string(&scene).unwrap();
+    let base_path = scene.with_file_name("base.rig");
+    let base = std::fs::read_to_string(&base_path).unwrap();
     let server = serve(&scene);
     let mut page = Page::open(&server).await;
     let first = page.image().await;
@@ -525,6 +527,23 @@ async fn an_edit_of_a_light_from_an_included_file_applies_and_saves() {
     assert_ne!(img.rgba, first.rgba);
     page.send_json(&json!({"type": "save"})).await;
     page.text("saved").await;
+    // The value is written where it came from, the included base.rig; the
+    // root file is untouched, and so is the rest of base.rig.
+    assert_eq!(std::fs::read_to_string(&scene).unwrap(), root);
+    let saved = std::fs::read_to_string(&base_path).unwrap();
+    let fill = base.find("name = \"fill1\"").unwrap();
+    let at = fill + base[fill..].find("intensity = ").unwrap();
+    let end = at + base[at..].find('\n').unwrap();
+    let line = &base[at..end];
+    let value_end = at
+        + "intensity = ".len()
+        + line["intensity = ".len()..]
+            .find(|c: char| c == ' ' || c == '#')
+            .unwrap_or(line.len() - "intensity = ".len());
+    assert_eq!(
+        saved,
+        format!("{}intensity = 4{}", &base[..at], &base[value_end..])
+    );
     let doc = rig::load(&scene).unwrap();
     let fill = doc.lights.iter().find(|l| l.name == "fill1").unwrap();
     assert_eq!(fill.params.intensity, 4.0);

@@ -538,7 +538,7 @@ async fn an_edit_of_a_light_from_an_included_file_applies_and_saves() {
     let value_end = at
         + "intensity = ".len()
         + line["intensity = ".len()..]
-            .find(|c: char| c == ' ' || c == '#')
+            .find([' ', '#'])
             .unwrap_or(line.len() - "intensity = ".len());
     assert_eq!(
         saved,

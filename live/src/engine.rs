@@ -564,7 +564,13 @@ impl Engine {
                 doc.textures.iter().map(|t| t.name.as_str()).collect(),
             ),
         ];
-        let dir = self.root.parent().unwrap_or(Path::new(""));
+        // The session names files by their canonical paths: each value's
+        // file is shown relative to the served file's folder.
+        let canonical = self
+            .root
+            .canonicalize()
+            .unwrap_or_else(|_| self.root.clone());
+        let dir = canonical.parent().unwrap_or(Path::new(""));
         let mut tables = Map::new();
         for (kind, names) in names {
             let keys = table_keys(kind).unwrap_or(&[]);

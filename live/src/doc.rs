@@ -5,7 +5,8 @@
 //! validated by the same reader, written to the file a value came from).
 
 pub use rig::edit::{Edit, EditSession};
-pub use rig::keys::{table_keys, DefaultValue, Group, KeyInfo, KeyKind};
+pub use rig::keys::{DefaultValue, Group, KeyInfo, KeyKind};
+pub use rig::table_keys;
 
 /// The error of [`EditSession::save`].
 pub type SaveError = rig::Error;

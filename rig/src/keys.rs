@@ -60,18 +60,18 @@
 //!
 //! # Example
 //! ```
-//! use lightrig_rig::keys::{self, DefaultValue, Group, KeyKind};
+//! use lightrig_rig::keys::{DefaultValue, Group, KeyKind};
 //!
-//! let light = keys::table_keys("light").unwrap();
+//! let light = lightrig_rig::table_keys("light").unwrap();
 //! let falloff = light.iter().find(|k| k.name == "falloff").unwrap();
 //! assert!(matches!(falloff.group, Group::Dropoff));
 //! assert!(matches!(falloff.kind, KeyKind::Number { min: 0.0, min_inclusive: true, .. }));
 //! assert!(matches!(falloff.default, Some(DefaultValue::Number(0.0))));
 //!
-//! let rays = keys::key_info("light", "rays").unwrap();
+//! let rays = lightrig_rig::key_info("light", "rays").unwrap();
 //! assert!(matches!(rays.kind, KeyKind::Word(&["radial", "parallel"])));
 //! assert_eq!(rays.default.unwrap().to_toml(), "\"radial\"");
-//! assert!(keys::table_keys("lamp").is_none());
+//! assert!(lightrig_rig::table_keys("lamp").is_none());
 //! ```
 
 use serde::ser::{SerializeMap, Serializer};
@@ -292,36 +292,6 @@ impl Serialize for KeyKind {
     }
 }
 
-/// The keys of the table kind `table` (`"light"`, `"blocker"`,
-/// `"shadow"`, `"texture"`, `"camera"`, `"render"`, `"fog"`,
-/// `"material"`, `"object"`), in the reader's order; `None` for any other
-/// name.
-#[must_use]
-pub fn table_keys(table: &str) -> Option<&'static [KeyInfo]> {
-    crate::load::TABLES
-        .iter()
-        .find(|s| s.name == table)
-        .map(|s| s.keys)
-}
-
-/// The row of `key` in [`table_keys`]`(table)`.
-#[must_use]
-pub fn key_info(table: &str, key: &str) -> Option<&'static KeyInfo> {
-    table_keys(table)?.iter().find(|k| k.name == key)
-}
-
-/// Every kind of table with its keys, in the order the document is
-/// assembled (`render`, `camera`, `fog`, `material`, `object`, `blocker`,
-/// `shadow`, `texture`, `light`), and whether it is a named table
-/// (`[[light]]`, `true`) or a single one (`[render]`, `false`).
-#[must_use]
-pub fn tables() -> Vec<(&'static str, bool, &'static [KeyInfo])> {
-    crate::load::TABLES
-        .iter()
-        .map(|s| (s.name, s.arity == crate::reader::Arity::Named, s.keys))
-        .collect()
-}
-
 // ---- Building the rows (crate-private) ----
 
 /// Any finite number.
@@ -434,48 +404,19 @@ pub(crate) const fn join<const N: usize>(parts: &[&[KeyInfo]]) -> [KeyInfo; N] {
 }
 
 /// Shorthands for defaults.
-pub(crate) mod default {
-    use super::DefaultValue;
-
-    pub(crate) const fn number(x: f64) -> Option<DefaultValue> {
-        Some(DefaultValue::Number(x))
-    }
-    pub(crate) const fn integer(i: i64) -> Option<DefaultValue> {
-        Some(DefaultValue::Integer(i))
-    }
-    pub(crate) const fn boolean(b: bool) -> Option<DefaultValue> {
-        Some(DefaultValue::Bool(b))
-    }
-    pub(crate) const fn color(c: [f32; 3]) -> Option<DefaultValue> {
-        Some(DefaultValue::Color(c))
-    }
-    pub(crate) const fn vec2(v: [f32; 2]) -> Option<DefaultValue> {
-        Some(DefaultValue::Vec2(v))
-    }
-    pub(crate) const fn vec3(v: [f32; 3]) -> Option<DefaultValue> {
-        Some(DefaultValue::Vec3(v))
-    }
-    pub(crate) const fn word(w: &'static str) -> Option<DefaultValue> {
-        Some(DefaultValue::Word(w))
-    }
-    pub(crate) const fn text(s: &'static str) -> Option<DefaultValue> {
-        Some(DefaultValue::Text(s))
-    }
-    pub(crate) const fn names(n: &'static [&'static str]) -> Option<DefaultValue> {
-        Some(DefaultValue::Names(n))
-    }
-}
+pub(crate) mod default;
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::key_info;
 
     /// Every default has its key's type, lies in its range and is one of
     /// its words; names are unique per table; `name` is the first key of
     /// every named table and required.
     #[test]
     fn every_default_fits_its_kind() {
-        for (table, named, keys) in tables() {
+        for (table, named, keys) in crate::table_kinds() {
             let mut seen = std::collections::HashSet::new();
             for k in keys {
                 assert!(seen.insert(k.name), "{table}: `{}` twice", k.name);
@@ -583,7 +524,7 @@ mod tests {
         assert_eq!(t("texture", "channel"), "\"luminance\"");
         assert_eq!(t("material", "color"), "[0.8, 0.8, 0.8]");
         // Every default parses back as the TOML it claims to be.
-        for (table, _, keys) in tables() {
+        for (table, _, keys) in crate::table_kinds() {
             for k in keys {
                 if let Some(text) = k.default_toml() {
                     let doc = format!("x = {text}");

@@ -126,6 +126,7 @@ mod tables;
 pub use anim::FrameRange;
 pub use document::*;
 pub use error::{Error, ErrorKind};
+pub use load::{key_info, table_keys, table_kinds};
 pub use tables::light::RESERVED_NAMES;
 
 use load::{read_text, Loader};

@@ -41,6 +41,33 @@ pub(crate) static TABLES: &[TableSpec] = &[
     tables::light::SPEC,
 ];
 
+/// The keys of the table kind `table` (`"light"`, `"blocker"`,
+/// `"shadow"`, `"texture"`, `"camera"`, `"render"`, `"fog"`,
+/// `"material"`, `"object"`), in the reader's order; `None` for any other
+/// name.
+#[must_use]
+pub fn table_keys(table: &str) -> Option<&'static [crate::keys::KeyInfo]> {
+    TABLES.iter().find(|s| s.name == table).map(|s| s.keys)
+}
+
+/// The row of `key` in [`table_keys`]`(table)`.
+#[must_use]
+pub fn key_info(table: &str, key: &str) -> Option<&'static crate::keys::KeyInfo> {
+    table_keys(table)?.iter().find(|k| k.name == key)
+}
+
+/// Every kind of table with its keys, in the order the document is
+/// assembled (`render`, `camera`, `fog`, `material`, `object`, `blocker`,
+/// `shadow`, `texture`, `light`), and whether it is a named table
+/// (`[[light]]`, `true`) or a single one (`[render]`, `false`).
+#[must_use]
+pub fn table_kinds() -> Vec<(&'static str, bool, &'static [crate::keys::KeyInfo])> {
+    TABLES
+        .iter()
+        .map(|s| (s.name, s.arity == Arity::Named, s.keys))
+        .collect()
+}
+
 /// Reads the root text and everything it includes into merged tables.
 pub(crate) struct Loader {
     pub sources: Sources,

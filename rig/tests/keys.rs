@@ -6,7 +6,7 @@
 //! `lightrig` crate's; every range and list of words is the reader's.
 
 use lightrig::LightDesc;
-use lightrig_rig::keys::{self, DefaultValue, Group, KeyInfo, KeyKind};
+use lightrig_rig::keys::{DefaultValue, Group, KeyInfo, KeyKind};
 use lightrig_rig::{CameraDesc, Document, ErrorKind, FogDesc, MaterialDesc, RenderSettings};
 use std::collections::{BTreeMap, BTreeSet, HashSet};
 
@@ -96,7 +96,7 @@ fn context(table: &str, key: &str) -> String {
 #[test]
 fn a_default_written_out_reads_as_the_key_left_out() {
     let mut checked = 0;
-    for (table, _, rows) in keys::tables() {
+    for (table, _, rows) in lightrig_rig::table_kinds() {
         for k in rows {
             let Some(text) = k.default_toml() else {
                 continue;
@@ -144,7 +144,7 @@ fn material_defaults_are_the_structs() {
 #[test]
 fn a_required_key_left_out_is_missing() {
     let mut checked = 0;
-    for (table, _, rows) in keys::tables() {
+    for (table, _, rows) in lightrig_rig::table_kinds() {
         for k in rows.iter().filter(|k| k.required) {
             let text = context(table, k.name);
             let text = if k.name == "name" {
@@ -194,7 +194,7 @@ fn every_range_is_the_readers() {
     // Keys whose ends another check of the table rejects as well.
     let skip = [("texture", "far_depth"), ("light", "cutoff")];
     let mut checked = 0;
-    for (table, _, rows) in keys::tables() {
+    for (table, _, rows) in lightrig_rig::table_kinds() {
         for k in rows {
             let KeyKind::Number {
                 min,
@@ -242,7 +242,7 @@ fn every_range_is_the_readers() {
 #[test]
 fn every_word_list_is_the_readers() {
     let mut checked = 0;
-    for (table, _, rows) in keys::tables() {
+    for (table, _, rows) in lightrig_rig::table_kinds() {
         for k in rows {
             let KeyKind::Word(words) = k.kind else {
                 continue;
@@ -283,7 +283,7 @@ fn every_word_list_is_the_readers() {
 /// and a near miss suggests the right one.
 #[test]
 fn every_key_is_known_and_suggested() {
-    for (table, _, rows) in keys::tables() {
+    for (table, _, rows) in lightrig_rig::table_kinds() {
         for k in rows.iter().filter(|k| k.name.len() >= 5) {
             // Swap two letters in the middle: a typo.
             let mut chars: Vec<char> = k.name.chars().collect();
@@ -333,7 +333,7 @@ fn doc_tables() -> (BTreeMap<String, Vec<DocRow>>, BTreeSet<String>) {
             let h = h.trim_matches('`').trim_matches(['[', ']']);
             section = match h {
                 "Frames" => Some("frame".to_owned()),
-                _ if keys::table_keys(h).is_some() => Some(h.to_owned()),
+                _ if lightrig_rig::table_keys(h).is_some() => Some(h.to_owned()),
                 _ => None,
             };
             heading.clear();
@@ -465,7 +465,7 @@ fn same_default(v: &toml::Value, d: &DefaultValue) -> bool {
 fn the_doc_lists_exactly_the_tables_keys() {
     let (doc, with_frames) = doc_tables();
     let frame = &doc["frame"];
-    for (table, _, rows) in keys::tables() {
+    for (table, _, rows) in lightrig_rig::table_kinds() {
         let mut doc_rows: Vec<&DocRow> = doc
             .get(table)
             .unwrap_or_else(|| panic!("docs/rig-format.md has no table of [{table}] keys"))
@@ -565,7 +565,7 @@ fn the_lights_groups_are_the_docs_headings() {
             .map(|(_, g)| g.to_vec())
             .unwrap_or_else(|| panic!("a heading of [[light]] keys: {heading}"))
     };
-    let light = keys::table_keys("light").unwrap();
+    let light = lightrig_rig::table_keys("light").unwrap();
     let mut seen = HashSet::new();
     for row in &doc["light"] {
         for name in &row.names {
@@ -582,11 +582,11 @@ fn the_lights_groups_are_the_docs_headings() {
     // Every group of the light is used; the section of 2.1 names its keys.
     assert_eq!(seen.len(), 12, "{seen:?}");
     assert!(matches!(
-        keys::key_info("light", "enabled").unwrap().group,
+        lightrig_rig::key_info("light", "enabled").unwrap().group,
         Group::Selection
     ));
     assert!(matches!(
-        keys::key_info("light", "blockers").unwrap().group,
+        lightrig_rig::key_info("light", "blockers").unwrap().group,
         Group::Blockers
     ));
 }

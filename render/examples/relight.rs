@@ -56,10 +56,11 @@ fn main() {
         let update = engine.update(doc, |_| {}).expect("update");
         times.push(t.elapsed().as_secs_f64());
         eprintln!(
-            "{:?}: {:.1} ms (coarse {:?})",
+            "{:?}: {:.1} ms (coarse {:?}; shadow pass {:.1} ms)",
             update.change,
             times.last().unwrap() * 1e3,
-            update.coarse_time
+            update.coarse_time,
+            engine.scene().stats().shadow_pass.as_secs_f64() * 1e3
         );
     }
     times.sort_by(f64::total_cmp);

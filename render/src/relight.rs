@@ -299,12 +299,6 @@ impl Relighter {
             });
         }
         self.frame.lights = layers;
-        if !relit.is_empty() && self.scene.settings().shading == rig::Shading::Pixel {
-            // A merged point splits by what every light does there, so
-            // pixel shading lights every light again.
-            relit = (0..lights.len()).collect();
-            dirty.clone_from(&relit);
-        }
         let pool = self.pool.as_ref();
         if !relit.is_empty() {
             relight_view(&self.scene, &mut self.view, &relit, pool)?;

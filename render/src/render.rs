@@ -577,8 +577,8 @@ pub(crate) fn render_view(
 }
 
 /// Lights `lights` (indices into the scene's lights) again over the kept
-/// view and replaces their sums. With pixel shading every light is lit
-/// again (a merged point splits by what all the lights do there).
+/// view and replaces their sums (with pixel shading too: a merged point
+/// splits for a light by what that light does there).
 pub(crate) fn relight_view(
     scene: &Scene,
     view: &mut View,
@@ -592,12 +592,6 @@ pub(crate) fn relight_view(
             what,
         }
     })?;
-    let all: Vec<usize> = (0..scene.lights().len()).collect();
-    let lights = if settings.shading == Shading::Pixel {
-        &all[..]
-    } else {
-        lights
-    };
     let filter = Filter::new(settings.filter);
     let ctx = Context::new(scene, camera, filter, None);
     let window = view.window;
@@ -694,8 +688,6 @@ struct Buffers {
     hits: Vec<Option<Hit>>,
     /// Each sample's surface.
     surfaces: Vec<SampleSurface>,
-    /// Each point's light per light (light-major), pixel shading.
-    lit: Vec<PointLight>,
     /// One light's light per point, sample shading.
     lit_one: Vec<PointLight>,
     /// Pixel shading: each sample's point after refinement, the samples of
@@ -703,6 +695,8 @@ struct Buffers {
     point_of: Vec<u32>,
     refined: ShadingPoints,
     lit_refined: Vec<PointLight>,
+    /// Pixel shading: whether some light split each sample off its point.
+    split: Vec<bool>,
     /// A strip being rendered (when strips are not kept).
     strip: Strip,
 }
@@ -941,28 +935,47 @@ impl<'a> Context<'a> {
         let units = scene.unit_lights();
         let np = strip.points.len();
         if self.shading == Shading::Pixel {
-            // Pixel shading: every light over the merged points; those
-            // whose light varies across the pixel split into their
-            // samples, lit in turn.
-            let lit = |object: u32, l: usize| self.lit_by[object as usize][l];
-            strip.points.light(units, geometry, &occ, lit, &mut b.lit);
-            b.point_of.clone_from(&strip.point_of);
-            strip.points.refine(
-                units.len(),
-                &b.lit,
-                &strip.surfaces,
-                &mut b.point_of,
-                &mut b.refined,
-            );
-            b.refined
-                .light(units, geometry, &occ, lit, &mut b.lit_refined);
-            let nr = b.refined.len();
+            // Pixel shading, light by light: the light over the merged
+            // points (and their probes); those whose light from it varies
+            // across the pixel split into their samples, lit in turn by it.
+            // A light's split depends on that light alone, so one light's
+            // edit re-runs only its own points.
+            // The samples some light split off, each counted once.
+            b.split.clear();
+            b.split.resize(strip.point_of.len(), false);
             for (k, &l) in lights.iter().enumerate() {
-                let merged = &b.lit[l * np..(l + 1) * np];
-                let refined = &b.lit_refined[l * nr..(l + 1) * nr];
-                self.resolve_light(strip, &b.point_of, l, merged, refined, &mut sums[k]);
+                let light = &units[l];
+                let lit = |object: u32| self.lit_by[object as usize][l];
+                b.lit_one.clear();
+                b.lit_one.resize(np, PointLight::default());
+                strip
+                    .points
+                    .light_one(light, geometry, &occ, lit, &mut b.lit_one);
+                b.point_of.clone_from(&strip.point_of);
+                strip.points.refine(
+                    1,
+                    &b.lit_one,
+                    &strip.surfaces,
+                    &mut b.point_of,
+                    &mut b.refined,
+                );
+                b.lit_refined.clear();
+                b.lit_refined.resize(b.refined.len(), PointLight::default());
+                b.refined
+                    .light_one(light, geometry, &occ, lit, &mut b.lit_refined);
+                for (split, &p) in b.split.iter_mut().zip(&b.point_of) {
+                    *split |= p != NO_POINT && p as usize >= np;
+                }
+                self.resolve_light(
+                    strip,
+                    &b.point_of,
+                    l,
+                    &b.lit_one,
+                    &b.lit_refined,
+                    &mut sums[k],
+                );
             }
-            (np + nr) as u64
+            (np + b.split.iter().filter(|&&s| s).count()) as u64
         } else {
             for (k, &l) in lights.iter().enumerate() {
                 b.lit_one.clear();

@@ -234,11 +234,19 @@ fn pixel_shading_relights_exactly() {
     check(&mut e, "pixel: intensity", is_recombine, |d| {
         light(d, "key").params.intensity *= 0.5
     });
+    // A merged point splits for a light by what that light does there:
+    // the key alone is lit again.
+    check(&mut e, "pixel: shape", relit_key, |d| {
+        light(d, "key").params.shape.as_mut().unwrap().roundness = 0.4;
+    });
     check(
         &mut e,
-        "pixel: shape",
-        |c| matches!(c, Change::Lights { .. }),
-        |d| light(d, "key").params.shape.as_mut().unwrap().roundness = 0.4,
+        "pixel: fill",
+        |c| matches!(c, Change::Lights { lights, .. } if lights == &["fill2".to_string()]),
+        |d| {
+            light(d, "fill2").params.intensity *= 1.0;
+            light(d, "fill2").params.falloff = 1.0;
+        },
     );
 }
 

@@ -37,9 +37,9 @@ impl SceneFog {
     }
 
     /// One light's fog along the view ray `origin + t·dir` (`ray =
-    /// (origin, unit dir)`), t in [0, t_end]: what [`SceneFog::inscatter`]
-    /// adds to light `index`'s share (zero for a light that does not
-    /// scatter). `light` is that light.
+    /// (origin, unit dir)`), t in [0, t_end] (zero for a light that does
+    /// not scatter): scattered light along the march, at the jittered
+    /// offset `jitter` in [0, 1) of each step. `light` is light `index`.
     pub fn inscatter_one<O: Occluder + ?Sized>(
         &self,
         index: usize,
@@ -129,42 +129,5 @@ impl SceneFog {
     #[must_use]
     pub fn transmittance(&self, origin: Vec3, dir: Vec3, t: f32) -> f32 {
         self.fog.transmittance(origin, dir, t)
-    }
-
-    /// Adds each scattering light's fog along the view ray `origin +
-    /// t·dir` (`ray = (origin, unit dir)`), t in [0, t_end], to `shares`
-    /// (one per scene light) and returns the sum (the `fog` layer).
-    /// `jitter` in [0, 1) is the pixel sample's deterministic offset of the
-    /// march.
-    pub fn inscatter<O: Occluder + ?Sized>(
-        &self,
-        lights: &[Light],
-        occ: &O,
-        (origin, dir): (Vec3, Vec3),
-        t_end: f32,
-        jitter: f32,
-        shares: &mut [Vec3],
-    ) -> Vec3 {
-        let mut total = Vec3::ZERO;
-        if t_end.is_nan() || t_end <= 0.0 {
-            return total;
-        }
-        for &(i, scale) in &self.lights {
-            let light = &lights[i as usize];
-            let Some(span) = light.ray_span(origin, dir, t_end) else {
-                continue;
-            };
-            let f = self
-                .fog
-                .integrate(origin, dir, t_end, &[span], jitter, |x| {
-                    light
-                        .illuminate_fog(x, occ)
-                        .map(|il| (il.color, il.to_light))
-                })
-                * scale;
-            shares[i as usize] += f;
-            total += f;
-        }
-        total
     }
 }

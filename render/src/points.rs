@@ -12,7 +12,7 @@
 //!    ([`Shading::Pixel`], the rule in [`ShadingPoints::build`], checked
 //!    after the lights by two probe samples, [`ShadingPoints::refine`]);
 //!    every sample keeps the index of its point;
-//! 3. **lights** ([`ShadingPoints::light`]): each light over all the points
+//! 3. **lights** ([`ShadingPoints::light_one`]): each light over all the points
 //!    that its selection lets it light, [`lightrig::LANES`] points at a time
 //!    through [`Light::illuminate_lanes_each`] (the light's compiled stages
 //!    in SIMD lanes), then the material's response, into each point's share
@@ -169,7 +169,7 @@ struct Probe {
     samples: [u32; PROBES],
 }
 
-/// One point's light from one light, as [`ShadingPoints::light`] leaves
+/// One point's light from one light, as [`ShadingPoints::light_one`] leaves
 /// it: the share of the color leaving the surface (linear RGB) apart from
 /// the fluorescent glow, the glow, and the ultraviolet arriving. The
 /// renderer lights the points with each light's unit emission (see
@@ -381,7 +381,7 @@ impl ShadingPoints {
     }
 
     /// The second half of [`Shading::Pixel`], after the lights pass
-    /// (`lit`, [`ShadingPoints::light`]'s output for `lights` lights):
+    /// (`lit`, [`ShadingPoints::light_one`]'s output for each of `lights` lights, light-major):
     /// every merged point whose light differs from that of one of its
     /// probes (the samples of the point nearest the four corners of the
     /// pixel's footprint) by more than [`SPLIT_ABS`] + [`SPLIT_REL`] of
@@ -544,40 +544,14 @@ impl ShadingPoints {
         }
     }
 
-    /// The lights pass: for every light `l` of `lights` and every point
-    /// whose object `lit(object, l)` says it lights, the light arriving
+    /// The lights pass for one light: every point whose object
+    /// `lit(object)` says the light lights gets the light arriving
     /// ([`Light::illuminate_lanes_each`], with ray-traced shadows answered
-    /// by `occluder` for the point's surface) and the material's share
+    /// by `occluder` for the point's surface), the material's share
     /// ([`Material::shade_lanes`] of the material without its glow, bit for
-    /// bit [`Material::shade`] of it) and glow ([`Material::glow_lanes`]),
-    /// into `out[l * len + point]`; every other entry is zero. `out` is
-    /// resized to `lights.len() * len`.
-    pub fn light(
-        &self,
-        lights: &[Light],
-        geometry: &Geometry,
-        occluder: &SceneOccluder<'_>,
-        lit: impl Fn(u32, usize) -> bool,
-        out: &mut Vec<PointLight>,
-    ) {
-        let n = self.len;
-        out.clear();
-        out.resize(lights.len() * n, PointLight::default());
-        for (l, light) in lights.iter().enumerate() {
-            self.light_one(
-                light,
-                geometry,
-                occluder,
-                |object| lit(object, l),
-                &mut out[l * n..(l + 1) * n],
-            );
-        }
-    }
-
-    /// [`ShadingPoints::light`] for one light: every point whose object
-    /// `lit(object)` says the light lights gets its light in `out[point]`;
-    /// every other entry is set to zero. `out` holds [`ShadingPoints::len`]
-    /// entries.
+    /// bit [`Material::shade`] of it) and glow ([`Material::glow_lanes`])
+    /// in `out[point]`; every other entry is set to zero. `out` holds
+    /// [`ShadingPoints::len`] entries.
     ///
     /// # Panics
     /// If `out` has another length.

@@ -166,53 +166,40 @@ pub(crate) fn shadow_pass_reusing(
             }
             continue;
         };
-        if let Some(path) = map_file {
-            let plan = MapPlan::File {
+        let plan = match map_file {
+            Some(path) => MapPlan::File {
                 path: path.clone(),
                 resolution: *resolution,
-            };
-            if let Some(map) = kept(index, &plan, &out.casters[index]) {
-                out.maps[index] = Some(map);
-                out.plans[index] = Some(plan);
-                continue;
+            },
+            None => {
+                if first.params.shape.is_none() && shadow.camera.is_none() {
+                    return Err(err(
+                        &shadow.name,
+                        format!(
+                            "light `{}` has no shape, so a single map cannot see all of its \
+                             space: give the shadow a camera (`from`, `to`, `width`, \
+                             `height`) or use method = \"raytraced\"",
+                            first.name
+                        ),
+                    ));
+                }
+                let window =
+                    lightrig::window_frame(first).map_err(|e| err(&shadow.name, e.to_string()))?;
+                let frame = match (&shadow.camera, parallel_direction(first, &window)) {
+                    // A light with parallel rays casts parallel shadows: its
+                    // default camera is a parallel projection along the
+                    // rays, covering the scene's bounds.
+                    (None, Some(dir)) => parallel_camera(&window, dir, geometry.bounds())
+                        .map_err(|e| err(&shadow.name, e))?,
+                    _ => lightrig::shadow_camera(shadow, &window)
+                        .map_err(|e| err(&shadow.name, e))?,
+                };
+                MapPlan::Render {
+                    frame,
+                    resolution: *resolution,
+                    save: save.clone(),
+                }
             }
-            fresh[index] = true;
-            out.plans[index] = Some(plan);
-            // The file must be the size the table says (`resolution`), so
-            // a stale or wrong map is an error, not a silent mismatch.
-            let map = DepthMap::read_exr_sized(path, *resolution, *resolution).map_err(|e| {
-                err(
-                    &shadow.name,
-                    format!("`file` (with `resolution` = {resolution}): {e}"),
-                )
-            })?;
-            out.maps[index] = Some(Arc::new(map));
-            continue;
-        }
-        if first.params.shape.is_none() && shadow.camera.is_none() {
-            return Err(err(
-                &shadow.name,
-                format!(
-                    "light `{}` has no shape, so a single map cannot see all of its space: \
-                     give the shadow a camera (`from`, `to`, `width`, `height`) or use \
-                     method = \"raytraced\"",
-                    first.name
-                ),
-            ));
-        }
-        let window = lightrig::window_frame(first).map_err(|e| err(&shadow.name, e.to_string()))?;
-        let frame = match (&shadow.camera, parallel_direction(first, &window)) {
-            // A light with parallel rays casts parallel shadows: its default
-            // camera is a parallel projection along the rays, covering the
-            // scene's bounds.
-            (None, Some(dir)) => parallel_camera(&window, dir, geometry.bounds())
-                .map_err(|e| err(&shadow.name, e))?,
-            _ => lightrig::shadow_camera(shadow, &window).map_err(|e| err(&shadow.name, e))?,
-        };
-        let plan = MapPlan::Render {
-            frame,
-            resolution: *resolution,
-            save: save.clone(),
         };
         if let Some(map) = kept(index, &plan, &out.casters[index]) {
             out.maps[index] = Some(map);
@@ -220,13 +207,27 @@ pub(crate) fn shadow_pass_reusing(
             continue;
         }
         fresh[index] = true;
+        let map = match &plan {
+            // The file must be the size the table says (`resolution`), so
+            // a stale or wrong map is an error, not a silent mismatch.
+            MapPlan::File { path, .. } => DepthMap::read_exr_sized(path, *resolution, *resolution)
+                .map_err(|e| {
+                    err(
+                        &shadow.name,
+                        format!("`file` (with `resolution` = {resolution}): {e}"),
+                    )
+                })?,
+            MapPlan::Render { frame, .. } => {
+                let map = render_map(geometry, *frame, *resolution, &out.casters[index])
+                    .map_err(|e| err(&shadow.name, e.to_string()))?;
+                if let Some(path) = save {
+                    map.write_exr(path)
+                        .map_err(|e| err(&shadow.name, format!("`save`: {e}")))?;
+                }
+                map
+            }
+        };
         out.plans[index] = Some(plan);
-        let map = render_map(geometry, frame, *resolution, &out.casters[index])
-            .map_err(|e| err(&shadow.name, e.to_string()))?;
-        if let Some(path) = save {
-            map.write_exr(path)
-                .map_err(|e| err(&shadow.name, format!("`save`: {e}")))?;
-        }
         out.maps[index] = Some(Arc::new(map));
     }
     out.pass_time = start.elapsed();
